@@ -24,7 +24,7 @@ export class AnnotationService {
       onStep(file, i, sequence.length);
       const text = await this.files.get(file);
       await this.kb.update(text.includes('#@restrict ?object') ? restrict(text, 'object', [partIri]) : text,
-        `Annotating (${file.replace('annotation/', '')})`);
+        `Annotating (${file.replace('annotation/', '')})`, { infer: false }); // asserted geometry only: faster scans
     }
   }
 

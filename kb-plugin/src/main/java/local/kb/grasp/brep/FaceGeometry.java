@@ -29,6 +29,11 @@ public final class FaceGeometry {
         return new FaceReader<>(graph).read(face);
     }
 
+    /** Reads a face, taking already read points from (and adding new ones to) {@code points}. */
+    static <N> FaceGeometry read(GraphAccess<N> graph, N face, java.util.Map<N, Vector3D> points) {
+        return new FaceReader<>(graph, points).read(face);
+    }
+
     public String name() {
         return name;
     }
@@ -135,7 +140,7 @@ public final class FaceGeometry {
         } catch (FaceGeometryException e) {
             throw new FaceGeometryException("face " + name + ": " + e.getMessage());
         }
-        Geometry region = Polygons.unionOfTriangles(projection.project(triangles));
+        Geometry region = Polygons.regionOfTriangles(projection.project(triangles));
         if (region.isEmpty()) {
             throw new FaceGeometryException("face " + name + " has only degenerate triangles");
         }

@@ -5,6 +5,8 @@ import java.util.Map;
 import java.util.WeakHashMap;
 import java.util.concurrent.ConcurrentHashMap;
 
+import org.apache.commons.math3.geometry.euclidean.threed.Vector3D;
+
 /**
  * Parsed faces, kept for the duration of one query evaluation.
  *
@@ -19,19 +21,25 @@ import java.util.concurrent.ConcurrentHashMap;
  * per query execution. Weak keys drop a scope's faces once the engine lets go of it.
  */
 public final class FaceGeometryCache {
-    private static final Map<Object, Map<Object, FaceGeometry>> BY_SCOPE =
-            Collections.synchronizedMap(new WeakHashMap<>());
+    private static final Map<Object, Scope> BY_SCOPE = Collections.synchronizedMap(new WeakHashMap<>());
+
+    /**
+     * What one evaluation has read: faces, and the points of their triangulations, which
+     * neighbouring faces share (each corner of a prism's side face belongs to two sides and a cap).
+     */
+    private record Scope(Map<Object, FaceGeometry> faces, Map<Object, Vector3D> points) {}
 
     private FaceGeometryCache() {}
 
     /** The face's geometry, read through {@code graph} on first request within {@code scope}. */
+    @SuppressWarnings("unchecked")
     public static <N> FaceGeometry get(Object scope, GraphAccess<N> graph, N face) {
-        Map<Object, FaceGeometry> faces = BY_SCOPE.computeIfAbsent(scope, s -> new ConcurrentHashMap<>());
-        FaceGeometry geometry = faces.get(face);
+        Scope cache = BY_SCOPE.computeIfAbsent(scope, s -> new Scope(new ConcurrentHashMap<>(), new ConcurrentHashMap<>()));
+        FaceGeometry geometry = cache.faces().get(face);
         if (geometry == null) {
             // Read outside any lock; two threads may both read a face, and either result is right.
-            geometry = FaceGeometry.read(graph, face);
-            faces.put(face, geometry);
+            geometry = FaceGeometry.read(graph, face, (Map<N, Vector3D>) (Map<?, Vector3D>) cache.points());
+            cache.faces().put(face, geometry);
         }
         return geometry;
     }

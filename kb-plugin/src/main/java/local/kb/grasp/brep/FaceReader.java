@@ -6,7 +6,6 @@ import java.util.List;
 import java.util.Map;
 
 import org.apache.commons.math3.geometry.euclidean.threed.Vector3D;
-import org.eclipse.rdf4j.model.IRI;
 import org.eclipse.rdf4j.model.vocabulary.RDF;
 
 import local.kb.grasp.vocab.CAD;
@@ -23,15 +22,27 @@ final class FaceReader<N> {
     private static final String FIRST = CAD.FIRST_NODE.stringValue(), SECOND = CAD.SECOND_NODE.stringValue(),
             THIRD = CAD.THIRD_NODE.stringValue();
 
+    private static final String[] FACE_PROPERTIES = {CAD.HAS_FORWARD_ORIENTATION.stringValue(),
+            CAD.REPRESENTED_BY.stringValue(), CAD.TRIANGULATED_BY.stringValue()};
+    private static final String[] SURFACE_PROPERTIES = {CAD.DIRECTION_NORMAL.stringValue(),
+            CAD.DIRECTION_Z.stringValue(), CAD.POSITION.stringValue(), CAD.RADIUS.stringValue()};
+
     private final GraphAccess<N> graph;
     /**
-     * Points already read in this face: neighbouring triangles share their nodes (a fan of n
-     * triangles has n + 2 nodes, not 3n), and each node is read with one scan of its triples.
+     * Points already read: neighbouring triangles share their nodes (a fan of n triangles has
+     * n + 2 nodes, not 3n), and so do neighbouring faces when the map is shared across the
+     * faces of one query evaluation ({@link FaceGeometryCache}). Each node is read with one
+     * scan of its triples; reading points is most of the cost of reading a face.
      */
-    private final Map<N, Vector3D> points = new HashMap<>();
+    private final Map<N, Vector3D> points;
 
     FaceReader(GraphAccess<N> graph) {
+        this(graph, new HashMap<>());
+    }
+
+    FaceReader(GraphAccess<N> graph, Map<N, Vector3D> points) {
         this.graph = graph;
+        this.points = points;
     }
 
     FaceGeometry read(N face) {
@@ -39,35 +50,36 @@ final class FaceReader<N> {
             throw new FaceGeometryException("not a face resource: " + face);
         }
         String name = String.valueOf(face);
-        Boolean forward = bool(face, CAD.HAS_FORWARD_ORIENTATION);
+        // one scan of the face's own triples, one of its surface's
+        List<List<N>> properties = graph.allObjects(face, FACE_PROPERTIES);
+        Boolean forward = properties.get(0).isEmpty() ? null : graph.bool(properties.get(0).get(0));
+        N surface = properties.get(1).isEmpty() ? null : properties.get(1).get(0);
         // A missing orientation means "as the surface says": OntoBREP writers that omit it
         // only ever emit forward faces.
-        return new FaceGeometry(name, surface(face), forward == null || forward, triangles(face));
+        return new FaceGeometry(name, surface(surface), forward == null || forward, triangles(face, properties.get(2)));
     }
 
-    private Surface surface(N face) {
-        N s = graph.object(face, CAD.REPRESENTED_BY.stringValue());
+    private Surface surface(N s) {
         if (s == null) {
             return new Surface.Other();
         }
-        Vector3D normal = vector(s, CAD.DIRECTION_NORMAL);
+        List<N> p = graph.firstObjects(s, SURFACE_PROPERTIES);
+        Vector3D normal = vector(p.get(0));
         if (normal != null || hasType(s, CAD.PLANE.stringValue())) {
-            Vector3D z = vector(s, CAD.DIRECTION_Z);
-            return new Surface.Plane(vector(s, CAD.POSITION), normal != null ? normal : z,
-                    vector(s, CAD.DIRECTION_X), vector(s, CAD.DIRECTION_Y));
+            return new Surface.Plane(normal != null ? normal : vector(p.get(1)));
         }
-        Double radius = number(s, CAD.RADIUS);
+        Double radius = p.get(3) == null ? null : graph.number(p.get(3));
         if (radius != null || hasType(s, CAD.CYLINDRICAL_SURFACE.stringValue())) {
-            return new Surface.Cylinder(vector(s, CAD.POSITION), vector(s, CAD.DIRECTION_Z),
+            return new Surface.Cylinder(vector(p.get(2)), vector(p.get(1)),
                     radius == null ? Double.NaN : radius);
         }
         return new Surface.Other();
     }
 
     /** All triangles of all triangulations, flattened: 9 doubles (3 points) per triangle. */
-    private double[] triangles(N face) {
+    private double[] triangles(N face, List<N> triangulations) {
         List<double[]> points = new ArrayList<>();
-        for (N triangulation : graph.objects(face, CAD.TRIANGULATED_BY.stringValue())) {
+        for (N triangulation : triangulations) {
             for (N triangle : graph.objects(triangulation, CAD.CONTAINS.stringValue())) {
                 List<N> nodes = graph.firstObjects(triangle, FIRST, SECOND, THIRD);
                 Vector3D p1 = point(nodes.get(0));
@@ -94,16 +106,17 @@ final class FaceReader<N> {
             return null;
         }
         Vector3D p = points.get(node);
-        if (p == null && !points.containsKey(node)) {
+        if (p == null) {
             p = coordinates(node);
-            points.put(node, p);
+            if (p != null) {
+                points.put(node, p); // misses are not kept: they end the face with an error anyway
+            }
         }
         return p;
     }
 
-    private Vector3D vector(N subject, IRI property) {
-        N node = graph.object(subject, property.stringValue());
-        return node == null ? null : coordinates(node);
+    private Vector3D vector(N node) {
+        return node == null || !graph.isResource(node) ? null : coordinates(node);
     }
 
     private Vector3D coordinates(N node) {
@@ -112,16 +125,6 @@ final class FaceReader<N> {
         Double y = xyz.get(1) == null ? null : graph.number(xyz.get(1));
         Double z = xyz.get(2) == null ? null : graph.number(xyz.get(2));
         return x == null || y == null || z == null ? null : new Vector3D(x, y, z);
-    }
-
-    private Double number(N subject, IRI property) {
-        N node = graph.object(subject, property.stringValue());
-        return node == null ? null : graph.number(node);
-    }
-
-    private Boolean bool(N subject, IRI property) {
-        N node = graph.object(subject, property.stringValue());
-        return node == null ? null : graph.bool(node);
     }
 
     private boolean hasType(N subject, String typeIri) {

@@ -38,6 +38,18 @@ public interface GraphAccess<N> {
         return out;
     }
 
+    /**
+     * All objects of (subject, p) for each of {@code predicateIris}, in order; like
+     * {@link #firstObjects} one scan of the subject's triples in the engines' overrides.
+     */
+    default List<List<N>> allObjects(N subject, String... predicateIris) {
+        List<List<N>> out = new java.util.ArrayList<>(predicateIris.length);
+        for (String p : predicateIris) {
+            out.add(objects(subject, p));
+        }
+        return out;
+    }
+
     /** The first object of (subject, predicate), or {@code null}. */
     default N object(N subject, String predicateIri) {
         List<N> all = objects(subject, predicateIri);

@@ -8,8 +8,10 @@ import org.apache.commons.math3.linear.LUDecomposition;
 import org.apache.commons.math3.linear.RealVector;
 
 /**
- * The 2D coordinate frame of a plane: an origin and two orthonormal in-plane axes u, v
- * (from the plane's {@code directionX}/{@code directionY}, Gram-Schmidt against the normal).
+ * The 2D coordinate frame of a plane: an origin (a point of the face) and two orthonormal
+ * in-plane axes u, v chosen from the normal alone (any frame serves: areas and overlaps do
+ * not depend on it; for an axis-parallel normal the axes are axis-parallel too, which keeps
+ * box faces rectangles in their frame).
  * A 3D point P is written as {@code origin + a·u + b·v + c·n} by solving that 3×3 system
  * (LU, as the thesis's listing 5.13); (a, b) are its 2D coordinates. Dropping c makes this
  * the orthographic projection along the normal, so points off the plane (a parallel face)
@@ -36,34 +38,15 @@ public final class PlanarProjection {
         this.solver = new LUDecomposition(frame).getSolver();
     }
 
-    /**
-     * The frame of a plane. {@code fallbackOrigin} is used when the plane has no
-     * {@code cad:position} (any point of the plane will do: only differences matter).
-     */
-    public static PlanarProjection of(Surface.Plane plane, Vector3D fallbackOrigin) {
+    /** The frame of a plane through {@code origin}. */
+    public static PlanarProjection of(Surface.Plane plane, Vector3D origin) {
         Vector3D n = plane.normal();
         if (n == null || n.getNorm() < TINY) {
             throw new FaceGeometryException("plane has no (or a zero) normal");
         }
         n = n.normalize();
-        Vector3D origin = plane.position() != null ? plane.position() : fallbackOrigin;
-        if (origin == null) {
-            throw new FaceGeometryException("plane has no position");
-        }
-        Vector3D u = inPlane(plane.directionX(), n);
-        if (u == null) {
-            Vector3D y = inPlane(plane.directionY(), n);
-            u = y != null ? Vector3D.crossProduct(y, n).normalize() : n.orthogonal();
-        }
+        Vector3D u = n.orthogonal();
         return new PlanarProjection(origin, u, Vector3D.crossProduct(n, u), n);
-    }
-
-    private static Vector3D inPlane(Vector3D candidate, Vector3D n) {
-        if (candidate == null) {
-            return null;
-        }
-        Vector3D rest = candidate.subtract(Vector3D.dotProduct(candidate, n), n);
-        return rest.getNorm() < 1e-9 * Math.max(1, candidate.getNorm()) ? null : rest.normalize();
     }
 
     /** Unit normal of the frame (the surface normal, not the face's outward one). */

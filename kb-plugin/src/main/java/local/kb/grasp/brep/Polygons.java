@@ -20,6 +20,29 @@ public final class Polygons {
     private Polygons() {}
 
     /**
+     * The region covered by 2D triangles (flattened: a1, b1, a2, b2, a3, b3 per triangle): what
+     * {@link #unionOfTriangles} gives, but built from the triangulation's boundary when that is
+     * safe, which is linear in the number of triangles instead of an overlay of all of them
+     * (a 3,000-sided cap: ~1 ms instead of ~200 ms).
+     *
+     * <p>Why it is exact: when every triangle has the same winding and each interior edge is
+     * used once in each direction, the edges used only once are the boundary, and the number of
+     * triangles covering a point is the winding number of that boundary. A valid polygon from
+     * those rings has winding number 0 or 1 everywhere, so it is the union. Anything else
+     * (mixed winding, a duplicated edge, rings that do not close or touch themselves, an invalid
+     * result) falls back to the robust union.
+     */
+    public static Geometry regionOfTriangles(double[] xy) {
+        if (xy.length / 6 > 2) {
+            Geometry region = BoundaryRings.region(xy, FACTORY);
+            if (region != null) {
+                return region;
+            }
+        }
+        return unionOfTriangles(xy);
+    }
+
+    /**
      * The region covered by 2D triangles (flattened: a1, b1, a2, b2, a3, b3 per triangle), as
      * one geometry. Triangles of a triangulation share edges exactly, so the union is cheap;
      * the robust overlay snaps when rounding would break it.

@@ -6,12 +6,12 @@ import org.apache.commons.math3.geometry.euclidean.threed.Vector3D;
 public sealed interface Surface {
 
     /**
-     * A {@code cad:Plane}. {@code normal} is the surface normal ({@code cad:directionNormal},
-     * else {@code cad:directionZ}); {@code directionX}/{@code directionY} may be null when the
-     * data lacks them (the projection then picks its own in-plane axes).
+     * A {@code cad:Plane}: its surface normal ({@code cad:directionNormal}, else
+     * {@code cad:directionZ}). Its position and in-plane axes are not read: areas and overlaps
+     * do not depend on the 2D frame, and skipping them saves 3 of the ~13 store scans that
+     * reading a quad face takes (a 10,000-face part reads every face for its area).
      */
-    record Plane(Vector3D position, Vector3D normal, Vector3D directionX, Vector3D directionY)
-            implements Surface {}
+    record Plane(Vector3D normal) implements Surface {}
 
     /** A {@code cad:CylindricalSurface}: a point on the axis, the axis direction and the radius. */
     record Cylinder(Vector3D position, Vector3D axis, double radius) implements Surface {}

@@ -65,6 +65,29 @@ public final class TripleSourceGraph implements GraphAccess<Value> {
     }
 
     @Override
+    public List<List<Value>> allObjects(Value subject, String... predicateIris) {
+        List<List<Value>> out = new ArrayList<>(predicateIris.length);
+        for (int i = 0; i < predicateIris.length; i++) {
+            out.add(new ArrayList<>(2));
+        }
+        if (!(subject instanceof Resource resource)) {
+            return out;
+        }
+        try (CloseableIteration<? extends Statement> it = source.getStatements(resource, null, null)) {
+            while (it.hasNext()) {
+                Statement st = it.next();
+                String p = st.getPredicate().stringValue();
+                for (int i = 0; i < predicateIris.length; i++) {
+                    if (predicateIris[i].equals(p)) {
+                        out.get(i).add(st.getObject());
+                    }
+                }
+            }
+        }
+        return out;
+    }
+
+    @Override
     public Double number(Value node) {
         if (node instanceof Literal literal) {
             CoreDatatype.XSD type = literal.getCoreDatatype().asXSDDatatypeOrNull();

@@ -48,6 +48,26 @@ final class JenaGraphAccess implements GraphAccess<Node> {
     }
 
     @Override
+    public List<List<Node>> allObjects(Node subject, String... predicateIris) {
+        List<List<Node>> out = new java.util.ArrayList<>(predicateIris.length);
+        for (int i = 0; i < predicateIris.length; i++) {
+            out.add(new java.util.ArrayList<>(2));
+        }
+        if (!isResource(subject)) {
+            return out;
+        }
+        graph.find(subject, Node.ANY, Node.ANY).forEachRemaining(t -> {
+            String p = t.getPredicate().getURI();
+            for (int i = 0; i < predicateIris.length; i++) {
+                if (predicateIris[i].equals(p)) {
+                    out.get(i).add(t.getObject());
+                }
+            }
+        });
+        return out;
+    }
+
+    @Override
     public Double number(Node node) {
         Object value = literalValue(node);
         return value instanceof Number n ? n.doubleValue() : null;

@@ -49,4 +49,37 @@ class PolygonsTest {
         assertEquals(0, Polygons.intersectionArea(a, Polygons.unionOfTriangles(FaceFixtures.rectangle(1, 1, 2, 2))));
         assertEquals(0.25, Polygons.intersectionArea(a, Polygons.unionOfTriangles(FaceFixtures.rectangle(0.5, 0.5, 2, 2))), 1e-12);
     }
+
+    // regionOfTriangles: the same region from the triangulation's boundary, or the union when unsure
+
+    @Test
+    void regionOfAFanIsItsPolygonWithEveryVertex() {
+        Geometry disc = Polygons.regionOfTriangles(FaceFixtures.fan(FaceFixtures.circle(0, 0, 10, 3000)));
+        assertEquals("Polygon", disc.getGeometryType());
+        assertEquals(3001, disc.getNumPoints()); // 3,000 corners, closed: no triangle edge left inside
+        assertEquals(FaceFixtures.polygonArea(10, 3000), disc.getArea(), 1e-9);
+    }
+
+    @Test
+    void regionKeepsHolesAndSeparatePieces() {
+        Geometry frame = Polygons.regionOfTriangles(FaceFixtures.ring(FaceFixtures.squareAlongRays(0, 0, 10, 4 * 2),
+                FaceFixtures.squareAlongRays(0, 0, 5, 4 * 2)));
+        assertEquals(1, ((org.locationtech.jts.geom.Polygon) frame).getNumInteriorRing());
+        assertEquals(400 - 100, frame.getArea(), 1e-9);
+        Geometry two = Polygons.regionOfTriangles(FaceFixtures.concat(FaceFixtures.rectangle(0, 0, 1, 1),
+                FaceFixtures.rectangle(2, 0, 4, 1)));
+        assertEquals(2, two.getNumGeometries());
+        assertEquals(1 + 2, two.getArea(), 1e-12);
+    }
+
+    @Test
+    void regionCountsOverlappingOrRepeatedTrianglesOnce() {
+        // two 2x2 squares overlapping in a 1x2 strip, same winding: their boundary crosses itself
+        double[] overlapping = FaceFixtures.concat(FaceFixtures.rectangle(0, 0, 2, 2), FaceFixtures.rectangle(1, 0, 3, 2));
+        assertEquals(3 * 2, Polygons.regionOfTriangles(overlapping).getArea(), 1e-12);
+        double[] twice = FaceFixtures.concat(FaceFixtures.rectangle(0, 0, 2, 3), FaceFixtures.rectangle(0, 0, 2, 3));
+        assertEquals(6, Polygons.regionOfTriangles(twice).getArea(), 1e-12);
+        double[] mixedWinding = FaceFixtures.concat(FaceFixtures.rectangle(0, 0, 1, 1), new double[] {5, 5, 5, 6, 6, 5});
+        assertEquals(1 + 0.5, Polygons.regionOfTriangles(mixedWinding).getArea(), 1e-12);
+    }
 }
