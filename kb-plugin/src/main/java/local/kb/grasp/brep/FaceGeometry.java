@@ -13,15 +13,30 @@ public final class FaceGeometry {
     private final String name;
     private final Surface surface;
     private final boolean forward;
-    private final double[] triangles;
-    /** Built on first use; a benign race at worst builds it twice. */
+    /**
+     * Read on first use: the pair search needs only the surface of every planar face, the
+     * triangles only of the few faces whose normals pair up (500 of 10,000 on a faceted part).
+     */
+    private final java.util.function.Supplier<double[]> triangleReader;
+    /** Built on first use; a benign race at worst builds them twice. */
+    private volatile double[] triangles;
     private volatile PlanarRegion planarRegion;
 
-    FaceGeometry(String name, Surface surface, boolean forward, double[] triangles) {
+    FaceGeometry(String name, Surface surface, boolean forward, java.util.function.Supplier<double[]> triangleReader) {
         this.name = name;
         this.surface = surface;
         this.forward = forward;
-        this.triangles = triangles;
+        this.triangleReader = triangleReader;
+    }
+
+    /** The triangles' corners, flattened: 9 doubles (x y z of three nodes) per triangle. */
+    private double[] triangles() {
+        double[] t = triangles;
+        if (t == null) {
+            t = triangleReader.get();
+            triangles = t;
+        }
+        return t;
     }
 
     /** Reads a face from any engine's graph. */
@@ -53,6 +68,7 @@ public final class FaceGeometry {
      * millimetres print without ".0", which keeps a big part's JSON shorter.
      */
     public String packedTriangleCoordinates() {
+        double[] triangles = triangles();
         StringBuilder text = new StringBuilder(triangles.length * 8);
         for (int i = 0; i < triangles.length; i++) {
             if (i > 0) {
@@ -69,7 +85,7 @@ public final class FaceGeometry {
     }
 
     public int triangleCount() {
-        return triangles.length / 9;
+        return triangles().length / 9;
     }
 
     public boolean isPlanar() {
@@ -78,11 +94,24 @@ public final class FaceGeometry {
 
     /**
      * The unit outward normal of a planar face: the plane's normal, negated for a reversed face
-     * (DESIGN.md "Orientation").
+     * (DESIGN.md "Orientation"). Needs the surface only, not the triangles.
      */
     public Vector3D outwardNormal() {
-        Vector3D n = projection().normal();
+        if (!(surface instanceof Surface.Plane plane) || plane.normal() == null || plane.normal().getNorm() < 1e-12) {
+            throw new FaceGeometryException("face " + name + " is not planar or its plane has no normal");
+        }
+        Vector3D n = plane.normal().normalize();
         return forward ? n : n.negate();
+    }
+
+    /** A point of a planar face's plane: its {@code cad:position}, else a corner of its triangulation. */
+    public Vector3D planePoint() {
+        if (surface instanceof Surface.Plane plane && plane.position() != null) {
+            return plane.position();
+        }
+        requireTriangles();
+        double[] t = triangles();
+        return new Vector3D(t[0], t[1], t[2]);
     }
 
     /**
@@ -95,10 +124,11 @@ public final class FaceGeometry {
         }
         requireTriangles();
         double sum = 0;
-        for (int i = 0; i < triangles.length; i += 9) {
-            Vector3D a = new Vector3D(triangles[i], triangles[i + 1], triangles[i + 2]);
-            Vector3D b = new Vector3D(triangles[i + 3], triangles[i + 4], triangles[i + 5]);
-            Vector3D c = new Vector3D(triangles[i + 6], triangles[i + 7], triangles[i + 8]);
+        double[] t = triangles();
+        for (int i = 0; i < t.length; i += 9) {
+            Vector3D a = new Vector3D(t[i], t[i + 1], t[i + 2]);
+            Vector3D b = new Vector3D(t[i + 3], t[i + 4], t[i + 5]);
+            Vector3D c = new Vector3D(t[i + 6], t[i + 7], t[i + 8]);
             sum += Vector3D.crossProduct(b.subtract(a), c.subtract(a)).getNorm() / 2;
         }
         return sum;
@@ -133,14 +163,14 @@ public final class FaceGeometry {
             throw new FaceGeometryException("face " + name + " is not planar");
         }
         requireTriangles();
-        Vector3D firstPoint = new Vector3D(triangles[0], triangles[1], triangles[2]);
+        Vector3D firstPoint = new Vector3D(triangles()[0], triangles()[1], triangles()[2]);
         PlanarProjection projection;
         try {
             projection = PlanarProjection.of(plane, firstPoint);
         } catch (FaceGeometryException e) {
             throw new FaceGeometryException("face " + name + ": " + e.getMessage());
         }
-        Geometry region = Polygons.regionOfTriangles(projection.project(triangles));
+        Geometry region = Polygons.regionOfTriangles(projection.project(triangles()));
         if (region.isEmpty()) {
             throw new FaceGeometryException("face " + name + " has only degenerate triangles");
         }
@@ -148,7 +178,7 @@ public final class FaceGeometry {
     }
 
     private void requireTriangles() {
-        if (triangles.length == 0) {
+        if (triangles().length == 0) {
             throw new FaceGeometryException("face " + name + " has no triangulation");
         }
     }

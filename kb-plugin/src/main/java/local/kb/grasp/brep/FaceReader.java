@@ -56,7 +56,8 @@ final class FaceReader<N> {
         N surface = properties.get(1).isEmpty() ? null : properties.get(1).get(0);
         // A missing orientation means "as the surface says": OntoBREP writers that omit it
         // only ever emit forward faces.
-        return new FaceGeometry(name, surface(surface), forward == null || forward, triangles(face, properties.get(2)));
+        List<N> triangulations = properties.get(2);
+        return new FaceGeometry(name, surface(surface), forward == null || forward, () -> triangles(face, triangulations));
     }
 
     private Surface surface(N s) {
@@ -66,7 +67,7 @@ final class FaceReader<N> {
         List<N> p = graph.firstObjects(s, SURFACE_PROPERTIES);
         Vector3D normal = vector(p.get(0));
         if (normal != null || hasType(s, CAD.PLANE.stringValue())) {
-            return new Surface.Plane(normal != null ? normal : vector(p.get(1)));
+            return new Surface.Plane(normal != null ? normal : vector(p.get(1)), vector(p.get(2)));
         }
         Double radius = p.get(3) == null ? null : graph.number(p.get(3));
         if (radius != null || hasType(s, CAD.CYLINDRICAL_SURFACE.stringValue())) {

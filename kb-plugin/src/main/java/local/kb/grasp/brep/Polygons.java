@@ -120,16 +120,29 @@ public final class Polygons {
         return out;
     }
 
-    /** Area of the intersection; 0 when the regions are disjoint or only touch. */
+    /**
+     * Intersections thinner than this (mm) are touching faces, not overlapping ones. Why: stored
+     * coordinates are rounded (9 decimals in the generated parts, fewer in most CAD exports), so
+     * faces that meet along an edge in the model overlap by a sliver a few 1e-9 mm wide in the
+     * data: on a 3,000-sided prism 1,500 such slivers of ~3e-7 mm² each became conditions. A
+     * micrometre's thousandth is far below any gripper's tolerance and far above the rounding.
+     */
+    static final double TOUCHING_WIDTH = 1e-6;
+
+    /** Area of the intersection; 0 when the regions are disjoint or only touch (see {@link #TOUCHING_WIDTH}). */
     public static double intersectionArea(Geometry a, Geometry b) {
         if (!overlapsWithArea(a.getEnvelopeInternal(), b.getEnvelopeInternal())) {
             return 0.0;
         }
         if (a.isRectangle() && b.isRectangle()) {
             // Axis-aligned rectangles (box faces in a shared frame) are common: no overlay needed.
-            return a.getEnvelopeInternal().intersection(b.getEnvelopeInternal()).getArea();
+            Envelope common = a.getEnvelopeInternal().intersection(b.getEnvelopeInternal());
+            return Math.min(common.getWidth(), common.getHeight()) <= TOUCHING_WIDTH ? 0.0 : common.getArea();
         }
-        return OverlayNGRobust.overlay(a, b, OverlayNG.INTERSECTION).getArea();
+        Geometry common = OverlayNGRobust.overlay(a, b, OverlayNG.INTERSECTION);
+        double area = common.getArea();
+        // a sliver's width is about its area over half its perimeter
+        return area <= TOUCHING_WIDTH * common.getLength() / 2 ? 0.0 : area;
     }
 
     /** Whether two boxes share more than an edge or a corner. */

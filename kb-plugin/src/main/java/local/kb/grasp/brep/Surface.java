@@ -7,11 +7,12 @@ public sealed interface Surface {
 
     /**
      * A {@code cad:Plane}: its surface normal ({@code cad:directionNormal}, else
-     * {@code cad:directionZ}). Its position and in-plane axes are not read: areas and overlaps
-     * do not depend on the 2D frame, and skipping them saves 3 of the ~13 store scans that
-     * reading a quad face takes (a 10,000-face part reads every face for its area).
+     * {@code cad:directionZ}) and its {@code cad:position} (may be null). Its in-plane axes are
+     * not read: areas and overlaps do not depend on the 2D frame, and skipping them saves 2 of
+     * the ~12 store scans that reading a quad face takes (a 10,000-face part reads every face
+     * for its area).
      */
-    record Plane(Vector3D normal) implements Surface {}
+    record Plane(Vector3D normal, Vector3D position) implements Surface {}
 
     /** A {@code cad:CylindricalSurface}: a point on the axis, the axis direction and the radius. */
     record Cylinder(Vector3D position, Vector3D axis, double radius) implements Surface {}

@@ -1,5 +1,6 @@
 package local.kb.grasp.functions;
 
+import org.eclipse.rdf4j.model.Literal;
 import org.eclipse.rdf4j.model.Value;
 import org.eclipse.rdf4j.model.ValueFactory;
 import org.eclipse.rdf4j.query.QueryEvaluationException;
@@ -26,16 +27,26 @@ abstract class FaceFunction implements Function {
 
     @Override
     public Value evaluate(TripleSource source, Value... args) {
-        if (args.length != arity()) {
-            throw error("expects " + arity() + " face argument(s), got " + args.length);
+        if (args.length != arity() + numberArity()) {
+            throw error("expects " + arity() + " face argument(s)"
+                    + (numberArity() > 0 ? " and " + numberArity() + " number(s)" : "") + ", got " + args.length);
         }
         try {
-            FaceGeometry[] faces = new FaceGeometry[args.length];
+            double[] numbers = new double[numberArity()];
+            for (int i = 0; i < numbers.length; i++) {
+                Value arg = args[arity() + i];
+                if (!(arg instanceof Literal literal) || literal.getCoreDatatype().asXSDDatatypeOrNull() == null
+                        || !literal.getCoreDatatype().asXSDDatatypeOrNull().isNumericDatatype()) {
+                    throw error("argument " + (arity() + i + 1) + " must be a number, not " + arg);
+                }
+                numbers[i] = literal.doubleValue();
+            }
+            FaceGeometry[] faces = new FaceGeometry[arity()];
             TripleSourceGraph graph = new TripleSourceGraph(source);
-            for (int i = 0; i < args.length; i++) {
+            for (int i = 0; i < faces.length; i++) {
                 faces[i] = FaceGeometryCache.get(source, graph, args[i]);
             }
-            return value(source.getValueFactory(), faces);
+            return numbers.length == 0 ? value(source.getValueFactory(), faces) : value(source.getValueFactory(), faces, numbers);
         } catch (FaceGeometryException e) {
             throw error(e.getMessage());
         } catch (QueryEvaluationException e) {
@@ -45,15 +56,28 @@ abstract class FaceFunction implements Function {
         }
     }
 
+    /** The number of face arguments, which come first. */
     abstract int arity();
+
+    /** The number of numeric arguments after the faces (a tolerance, an index). */
+    int numberArity() {
+        return 0;
+    }
+
+    /** The value of a function that also takes numbers ({@link #numberArity()} > 0). */
+    Value value(ValueFactory valueFactory, FaceGeometry[] faces, double[] numbers) {
+        throw new UnsupportedOperationException("takes no numbers");
+    }
 
     /** The function's value for its faces; most are an xsd:double, see {@link #operation}. */
     Value value(ValueFactory valueFactory, FaceGeometry... faces) {
         return valueFactory.createLiteral(operation(faces));
     }
 
-    /** The xsd:double value of a numeric face function. */
-    abstract double operation(FaceGeometry... faces);
+    /** The xsd:double value of a numeric face function (the ones without numbers). */
+    double operation(FaceGeometry... faces) {
+        throw new UnsupportedOperationException(getURI() + " overrides value instead");
+    }
 
     ValueExprEvaluationException error(String message) {
         return new ValueExprEvaluationException(getURI() + ": " + message);

@@ -21,6 +21,9 @@ public final class GraspFunctionsForJena {
         registry.put(KBF.FACE_AREA.stringValue(), JenaFaceArea.class);
         registry.put(KBF.OVERLAPPING_AREA.stringValue(), JenaOverlappingArea.class);
         registry.put(KBF.TRIANGLE_COORDINATES.stringValue(), JenaTriangleCoordinates.class);
+        registry.put(KBF.OUTWARD_NORMAL_CELL.stringValue(), JenaOutwardNormalCell.class);
+        registry.put(KBF.PARTNER_NORMAL_CELL.stringValue(), JenaPartnerNormalCell.class);
+        registry.put(KBF.ANTIPARALLEL_GAP.stringValue(), JenaAntiparallelGap.class);
         alias(registry, OFN.POW.stringValue(), MATH.POW.stringValue());
         alias(registry, OFN.SQRT.stringValue(), MATH.SQRT.stringValue());
         alias(registry, OFN.ACOS.stringValue(), MATH.ACOS.stringValue());

@@ -24,15 +24,23 @@ import local.kb.grasp.brep.FaceGeometryException;
  */
 abstract class JenaFaceFunction implements Function {
     private final int arity;
+    private final int numberArity;
 
     JenaFaceFunction(int arity) {
+        this(arity, 0);
+    }
+
+    /** {@code arity} faces first, then {@code numberArity} numbers (a tolerance, an index). */
+    JenaFaceFunction(int arity, int numberArity) {
         this.arity = arity;
+        this.numberArity = numberArity;
     }
 
     @Override
     public void build(String uri, ExprList args, Context context) {
-        if (args.size() != arity) {
-            throw new QueryBuildException(uri + ": expects " + arity + " face argument(s), got " + args.size());
+        if (args.size() != arity + numberArity) {
+            throw new QueryBuildException(uri + ": expects " + arity + " face argument(s)"
+                    + (numberArity > 0 ? " and " + numberArity + " number(s)" : "") + ", got " + args.size());
         }
     }
 
@@ -45,11 +53,19 @@ abstract class JenaFaceFunction implements Function {
         JenaGraphAccess access = new JenaGraphAccess(graph);
         List<FaceGeometry> faces = new ArrayList<>(arity);
         try {
+            double[] numbers = new double[numberArity];
+            for (int i = 0; i < numberArity; i++) {
+                NodeValue n = args.get(arity + i).eval(binding, env);
+                if (!n.isNumber()) {
+                    throw new ExprEvalException(uri + ": argument " + (arity + i + 1) + " must be a number, not " + n);
+                }
+                numbers[i] = n.getDouble();
+            }
             for (int i = 0; i < arity; i++) {
                 NodeValue face = args.get(i).eval(binding, env);
                 faces.add(FaceGeometryCache.get(env, access, face.asNode()));
             }
-            return value(faces);
+            return numberArity == 0 ? value(faces) : value(faces, numbers);
         } catch (FaceGeometryException e) {
             throw new ExprEvalException(uri + ": " + e.getMessage());
         } catch (ExprEvalException e) {
@@ -60,5 +76,12 @@ abstract class JenaFaceFunction implements Function {
     }
 
     /** The function's value for its faces (most are an xsd:double). */
-    abstract NodeValue value(List<FaceGeometry> faces);
+    NodeValue value(List<FaceGeometry> faces) {
+        throw new UnsupportedOperationException("takes numbers too");
+    }
+
+    /** The value of a function that also takes numbers. */
+    NodeValue value(List<FaceGeometry> faces, double[] numbers) {
+        throw new UnsupportedOperationException("takes no numbers");
+    }
 }

@@ -10,6 +10,9 @@ public final class KBF {
     public static final IRI FACE_AREA = iri("faceArea");
     public static final IRI OVERLAPPING_AREA = iri("overlappingArea");
     public static final IRI TRIANGLE_COORDINATES = iri("triangleCoordinates");
+    public static final IRI OUTWARD_NORMAL_CELL = iri("outwardNormalCell");
+    public static final IRI PARTNER_NORMAL_CELL = iri("partnerNormalCell");
+    public static final IRI ANTIPARALLEL_GAP = iri("antiparallelGap");
 
     private KBF() {}
 

@@ -84,7 +84,7 @@ public final class AnnotationBenchmark {
         long thesisPairs = count(connection, COUNT_PAIR_CONDITIONS);
         update(connection, DROP_CONDITIONS);
         report.add(String.format(Locale.ROOT,
-                "prism 3000 sides (3002 faces): all annotation updates cold %.2f s, warm %.2f s (%d face-pair conditions; "
+                "prism 3000 sides (3002 faces): all annotation updates cold %.2f s, warm %.2f s (%d face-pair conditions, expected 1501; "
                         + "second run %.2f s); thesis pairwise formulation %.2f s (%d pairs): ours is %.1fx (cold) / %.1fx (warm) "
                         + "faster [target <= 3 s and >= 20x]",
                 ours, warm, pairs, again, thesis, thesisPairs, thesis / ours, thesis / warm));
@@ -110,8 +110,9 @@ public final class AnnotationBenchmark {
 
     /** The match query for the Schunk gripper on a part with about 1,000 conditions; ours vs the thesis's listing 6. */
     private void matching(RepositoryConnection connection) {
-        String object = GRASP + "RegularPrism400";
-        load(connection, Solids.regularPrismTurtle("RegularPrism400", 400, 200, 80));
+        // 666 sides: 668 planar faces + 333 side pairs + the caps' pair = 1,002 conditions
+        String object = GRASP + "RegularPrism666";
+        load(connection, Solids.regularPrismTurtle("RegularPrism666", 666, 200, 80));
         new Annotator(connection, files).annotate(object);
         long conditions = count(connection, "PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#> PREFIX grasp: <" + GRASP + "> "
                 + "SELECT (COUNT(DISTINCT ?c) AS ?n) { ?c a ?k . ?k rdfs:subClassOf grasp:GeometricCondition . FILTER(?k != grasp:GeometricCondition) }");

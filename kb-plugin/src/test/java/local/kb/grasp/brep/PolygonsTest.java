@@ -50,6 +50,22 @@ class PolygonsTest {
         assertEquals(0.25, Polygons.intersectionArea(a, Polygons.unionOfTriangles(FaceFixtures.rectangle(0.5, 0.5, 2, 2))), 1e-12);
     }
 
+    @Test
+    void sliversFromRoundedCoordinatesAreTouchingNotOverlapping() {
+        // two 1 x 100 strips meeting along x = 1, the second rounded 3e-9 mm into the first
+        Geometry a = Polygons.unionOfTriangles(FaceFixtures.rectangle(0, 0, 1, 100));
+        Geometry sliver = Polygons.unionOfTriangles(FaceFixtures.rectangle(1 - 3e-9, 0, 2, 100));
+        assertEquals(0, Polygons.intersectionArea(a, sliver));
+        assertEquals(0, Polygons.intersectionArea(a, Polygons.unionOfTriangles(FaceFixtures.rectangle(1 - 3e-9, 1, 2, 99))));
+        // a real overlap of a thousandth of a millimetre stays: 0.001 x 100
+        Geometry thin = Polygons.unionOfTriangles(FaceFixtures.rectangle(1 - 1e-3, 0, 2, 100));
+        assertEquals(0.1, Polygons.intersectionArea(a, thin), 1e-9);
+        // turned (cos = 0.6, sin = 0.8), so not axis-aligned: the same through the overlay
+        double[] turn = {0.6, -0.8, 0, 0.8, 0.6, 0};
+        assertEquals(0, Polygons.intersectionArea(Polygons.transform(a, turn), Polygons.transform(sliver, turn)));
+        assertEquals(0.1, Polygons.intersectionArea(Polygons.transform(a, turn), Polygons.transform(thin, turn)), 1e-9);
+    }
+
     // regionOfTriangles: the same region from the triangulation's boundary, or the union when unsure
 
     @Test
