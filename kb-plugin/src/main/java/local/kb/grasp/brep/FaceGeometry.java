@@ -106,8 +106,8 @@ public final class FaceGeometry {
 
     /** A point of a planar face's plane: its {@code cad:position}, else a corner of its triangulation. */
     public Vector3D planePoint() {
-        if (surface instanceof Surface.Plane plane && plane.position() != null) {
-            return plane.position();
+        if (surface instanceof Surface.Plane plane && plane.position().get() != null) {
+            return plane.position().get();
         }
         requireTriangles();
         double[] t = triangles();

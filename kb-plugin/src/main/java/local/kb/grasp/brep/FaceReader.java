@@ -64,10 +64,16 @@ final class FaceReader<N> {
         if (s == null) {
             return new Surface.Other();
         }
+        // The common case, a plane with cad:directionNormal, by one look-up of that triple: a
+        // whole-surface scan would also materialise its axes, which nothing here uses.
+        Vector3D normal = vector(graph.object(s, CAD.DIRECTION_NORMAL.stringValue()));
+        if (normal != null) {
+            return new Surface.Plane(normal, lazyVector(s, CAD.POSITION.stringValue()));
+        }
         List<N> p = graph.firstObjects(s, SURFACE_PROPERTIES);
-        Vector3D normal = vector(p.get(0));
-        if (normal != null || hasType(s, CAD.PLANE.stringValue())) {
-            return new Surface.Plane(normal != null ? normal : vector(p.get(1)), vector(p.get(2)));
+        if (hasType(s, CAD.PLANE.stringValue())) {
+            Vector3D position = vector(p.get(2));
+            return new Surface.Plane(vector(p.get(1)), () -> position);
         }
         Double radius = p.get(3) == null ? null : graph.number(p.get(3));
         if (radius != null || hasType(s, CAD.CYLINDRICAL_SURFACE.stringValue())) {
@@ -114,6 +120,23 @@ final class FaceReader<N> {
             }
         }
         return p;
+    }
+
+    /** The coordinates behind (subject, predicate), read when first asked for (the plane's position: only pairs need it). */
+    private java.util.function.Supplier<Vector3D> lazyVector(N subject, String predicate) {
+        return new java.util.function.Supplier<>() {
+            private Vector3D value;
+            private boolean read;
+
+            @Override
+            public synchronized Vector3D get() {
+                if (!read) {
+                    value = vector(graph.object(subject, predicate));
+                    read = true;
+                }
+                return value;
+            }
+        };
     }
 
     private Vector3D vector(N node) {

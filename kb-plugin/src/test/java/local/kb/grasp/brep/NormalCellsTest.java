@@ -15,7 +15,7 @@ import org.junit.jupiter.api.Test;
 /** The join keys of the pair search miss no pair, and the gap is the planes' signed distance. */
 class NormalCellsTest {
     private static FaceGeometry face(Vector3D normal, Vector3D position, boolean forward) {
-        return new FaceGeometry("f", new Surface.Plane(normal, position), forward, () -> new double[0]);
+        return new FaceGeometry("f", new Surface.Plane(normal, () -> position), forward, () -> new double[0]);
     }
 
     private static Set<String> partnerCells(FaceGeometry f, double tolerance) {
