@@ -18,4 +18,8 @@ run('mvn', ['-q', '-B', 'test-compile', 'dependency:build-classpath',
   '-Dmdep.outputFile=target/classpath.txt', '-Dmdep.includeScope=test'], plugin);
 const classpath = [join(plugin, 'target', 'test-classes'), join(plugin, 'target', 'classes'),
   readFileSync(join(plugin, 'target', 'classpath.txt'), 'utf8').trim()].join(delimiter);
-run('java', ['-cp', classpath, `-Dproject.root=${root}`, 'local.kb.grasp.bench.AnnotationBenchmark'], root);
+const main = 'local.kb.grasp.bench.AnnotationBenchmark';
+// 1. everything in a fresh JVM ("cold" = nothing compiled yet); 2. a second fresh JVM that first
+// runs the server's start-up warm-up, then annotates: what an operator meets after `npm start`
+run('java', ['-cp', classpath, `-Dproject.root=${root}`, main], root);
+run('java', ['-cp', classpath, `-Dproject.root=${root}`, main, '--after-warm-up'], root);

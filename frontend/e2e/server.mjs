@@ -32,7 +32,8 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
   const dataDir = mkdtempSync(join(tmpdir(), 'kb-e2e-'));
   const child = spawn('java', ['-jar', jar], {
     cwd: root,
-    env: { ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, STATIC_DIR: staticDir,
+    // WARM_UP=off: no start-up warm-up of the query engine competing with the tests for the CPU
+    env: { WARM_UP: 'off', ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, STATIC_DIR: staticDir,
       ONTOLOGIES_DIR: join(root, 'ontologies') },
     stdio: ['ignore', 'pipe', 'pipe'],
   });

@@ -24,6 +24,7 @@ import local.kb.grasp.parts.Brep;
 import local.kb.grasp.parts.OntoBrepWriter;
 import local.kb.grasp.parts.Solids;
 import local.kb.grasp.parts.Vec3;
+import local.kb.grasp.server.EngineWarmUp;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
@@ -45,19 +46,29 @@ public final class AnnotationBenchmark {
     private final SparqlFiles files = SparqlFiles.ofProject();
     private final List<String> report = new ArrayList<>();
 
+    /** No argument: the full benchmark in a fresh JVM; {@code --after-warm-up}: the first annotations after the server's start-up warm-up. */
     public static void main(String[] args) throws Exception {
-        new AnnotationBenchmark().run();
+        new AnnotationBenchmark().run(Arrays.asList(args).contains("--after-warm-up"));
     }
 
-    private void run() throws Exception {
+    private void run(boolean afterWarmUp) throws Exception {
+        if (afterWarmUp) {
+            // what KnowledgeBaseServer.main does right after start-up, in its own throw-away store
+            double seconds = EngineWarmUp.run(files, files.root().resolveSibling("ontologies"));
+            report.add(String.format(Locale.ROOT, "after the server's start-up warm-up (%.1f s, in the background):", seconds));
+        }
         Path dir = Files.createTempDirectory("kb-bench");
         SailRepository repository = new SailRepository(new SchemaCachingRDFSInferencer(new NativeStore(dir.toFile())));
         repository.init();
         try (RepositoryConnection connection = repository.getConnection()) {
             loadVocabularies(connection);
-            prism(connection);
-            facetedPart(connection);
-            matching(connection);
+            if (afterWarmUp) {
+                firstAnnotations(connection);
+            } else {
+                prism(connection);
+                facetedPart(connection);
+                matching(connection);
+            }
         } finally {
             repository.shutDown();
             deleteRecursively(dir);
@@ -89,6 +100,21 @@ public final class AnnotationBenchmark {
                         + "faster [target <= 3 s and >= 20x]",
                 ours, warm, pairs, again, thesis, thesisPairs, thesis / ours, thesis / warm));
         deletePart(connection, object);
+    }
+
+    /** The first annotation of each benchmark part, as an operator's first annotations after the server started. */
+    private void firstAnnotations(RepositoryConnection connection) {
+        String prism = GRASP + "RegularPrism3000";
+        load(connection, Solids.regularPrismTurtle("RegularPrism3000", 3000, 500, 100));
+        double prismSeconds = seconds(() -> new Annotator(connection, files).annotate(prism));
+        long prismPairs = count(connection, COUNT_PAIR_CONDITIONS);
+        String faceted = GRASP + "FacetedPart10000";
+        load(connection, OntoBrepWriter.partDocument("FacetedPart10000", "Faceted part", "faceted-part10000", facetedBrep()));
+        double facetedSeconds = seconds(() -> new Annotator(connection, files).annotate(faceted));
+        report.add(String.format(Locale.ROOT,
+                "  prism 3000 sides, first annotation %.2f s (%d face-pair conditions); faceted part 10,000 faces, "
+                        + "first annotation %.2f s (%d face-pair conditions in the store) [target <= 3 s]",
+                prismSeconds, prismPairs, facetedSeconds, count(connection, COUNT_PAIR_CONDITIONS)));
     }
 
     /** 10,000 planar faces with exactly 500 antiparallel pairs (normals on a sphere, see facetedBrep). */
