@@ -8,9 +8,9 @@ const O = 'http://kb.local/rest/kb/bd-thesis-dev.owl#CubeBlock';
 
 describe('VALUES helpers on the real sparql/ files', () => {
   it('restricts every #@restrict ?object line', () => {
-    const text = restrict(sparql('annotation/10-two-parallel-planar-faces.ru'), 'object', [O]);
+    const text = restrict(sparql('annotation/10-planar-faces.ru'), 'object', [O]);
     expect(text).not.toMatch(/^[ \t]*#@restrict/m);
-    expect(text.split(`VALUES ?object { <${O}> }`).length - 1).toBe(2);
+    expect(text.split(`VALUES ?object { <${O}> }`).length - 1).toBe(3); // both sides of the pair join, the single faces
   });
   it('fills every empty VALUES block of delete.ru and both of no-grasp.ru', () => {
     const del = fillValues(sparql('parts/delete.ru'), '?object', [iri(O)]);

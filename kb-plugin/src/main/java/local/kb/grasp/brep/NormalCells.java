@@ -4,7 +4,7 @@ import org.apache.commons.math3.geometry.euclidean.threed.Vector3D;
 
 /**
  * The candidate search for antiparallel planar faces, so that pairing is a hash join and not
- * a comparison of every face with every face (sparql/annotation/10-two-parallel-planar-faces.ru).
+ * a comparison of every face with every face (sparql/annotation/10-planar-faces.ru).
  *
  * <p>Each face's unit outward normal u falls into a cubic cell of width w per axis. A partner
  * within the tolerance angle t has an outward normal v with |v − (−u)| ≤ c = 2·sin(t/2), so
