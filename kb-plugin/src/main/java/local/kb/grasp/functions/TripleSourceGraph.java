@@ -44,22 +44,8 @@ public final class TripleSourceGraph implements GraphAccess<Value> {
     @Override
     public List<Value> firstObjects(Value subject, String... predicateIris) {
         List<Value> out = new ArrayList<>(predicateIris.length);
-        for (int i = 0; i < predicateIris.length; i++) {
-            out.add(null);
-        }
-        if (!(subject instanceof Resource resource)) {
-            return out;
-        }
-        try (CloseableIteration<? extends Statement> it = source.getStatements(resource, null, null)) {
-            while (it.hasNext()) {
-                Statement st = it.next();
-                String p = st.getPredicate().stringValue();
-                for (int i = 0; i < predicateIris.length; i++) {
-                    if (out.get(i) == null && predicateIris[i].equals(p)) {
-                        out.set(i, st.getObject());
-                    }
-                }
-            }
+        for (List<Value> objects : allObjects(subject, predicateIris)) {
+            out.add(objects.isEmpty() ? null : objects.get(0));
         }
         return out;
     }
