@@ -24,8 +24,9 @@ final class FaceReader<N> {
 
     private static final String[] FACE_PROPERTIES = {CAD.HAS_FORWARD_ORIENTATION.stringValue(),
             CAD.REPRESENTED_BY.stringValue(), CAD.TRIANGULATED_BY.stringValue()};
-    private static final String[] SURFACE_PROPERTIES = {CAD.DIRECTION_NORMAL.stringValue(),
-            CAD.DIRECTION_Z.stringValue(), CAD.POSITION.stringValue(), CAD.RADIUS.stringValue()};
+    /** What a surface without cad:directionNormal is recognised by (looked up first, on its own). */
+    private static final String[] SURFACE_PROPERTIES = {CAD.DIRECTION_Z.stringValue(), CAD.POSITION.stringValue(),
+            CAD.RADIUS.stringValue()};
 
     private final GraphAccess<N> graph;
     /**
@@ -72,12 +73,12 @@ final class FaceReader<N> {
         }
         List<N> p = graph.firstObjects(s, SURFACE_PROPERTIES);
         if (hasType(s, CAD.PLANE.stringValue())) {
-            Vector3D position = vector(p.get(2));
-            return new Surface.Plane(vector(p.get(1)), () -> position);
+            Vector3D position = vector(p.get(1));
+            return new Surface.Plane(vector(p.get(0)), () -> position);
         }
-        Double radius = p.get(3) == null ? null : graph.number(p.get(3));
+        Double radius = p.get(2) == null ? null : graph.number(p.get(2));
         if (radius != null || hasType(s, CAD.CYLINDRICAL_SURFACE.stringValue())) {
-            return new Surface.Cylinder(vector(p.get(2)), vector(p.get(1)),
+            return new Surface.Cylinder(vector(p.get(1)), vector(p.get(0)),
                     radius == null ? Double.NaN : radius);
         }
         return new Surface.Other();
