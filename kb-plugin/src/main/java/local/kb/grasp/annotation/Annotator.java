@@ -30,6 +30,19 @@ public final class Annotator {
 
     /** Annotates one object ({@code objectIri}), or all when it is null. */
     public void annotate(String objectIri) {
+        run(objectIri, true);
+    }
+
+    /**
+     * Runs the same annotation and rolls it back: the store is left as it was. For the
+     * start-up warm-up, which needs the engine's hot paths run many times without paying for
+     * a removal (any removal makes the RDFS inferencer re-infer the whole store).
+     */
+    public void rehearse(String objectIri) {
+        run(objectIri, false);
+    }
+
+    private void run(String objectIri, boolean keep) {
         connection.begin();
         try {
             for (String file : files.annotationUpdates()) {
@@ -44,7 +57,11 @@ public final class Annotator {
                 operation.setIncludeInferred(false);
                 operation.execute();
             }
-            connection.commit();
+            if (keep) {
+                connection.commit();
+            } else {
+                connection.rollback();
+            }
         } catch (RuntimeException e) {
             connection.rollback();
             throw e;

@@ -18,7 +18,10 @@ import org.eclipse.rdf4j.sail.inferencer.fc.SchemaCachingRDFSInferencer;
 import org.eclipse.rdf4j.sail.nativerdf.NativeStore;
 
 import local.kb.grasp.annotation.Annotator;
+import local.kb.grasp.parts.Brep;
+import local.kb.grasp.parts.OntoBrepWriter;
 import local.kb.grasp.parts.Solids;
+import local.kb.grasp.parts.Vec3;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
@@ -34,6 +37,8 @@ public final class EngineWarmUp {
     private static final Logger LOG = Logger.getLogger(EngineWarmUp.class.getName());
     private static final String GRASP = "http://kb.local/rest/kb/bd-thesis-dev.owl#";
     private static final String SCHUNK = "http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox";
+    /** 120 per side: 14,400 candidate pairs, about half a 3,000-sided prism's pair work. */
+    static final int FAN_FACES_PER_SIDE = 120;
 
     private EngineWarmUp() {}
 
@@ -55,10 +60,10 @@ public final class EngineWarmUp {
             connection.commit();
             Annotator annotator = new Annotator(connection, files);
             for (int i = 0; i < 3; i++) {
+                // the upload, annotation, matching and drawing paths, caps with many corners included
                 String name = "WarmUpPrism" + i;
-                connection.begin();
-                connection.add(new StringReader(Solids.regularPrismTurtle(name, 450 + 50 * i, 100, 40)), "", RDFFormat.TURTLE);
-                connection.commit();
+                load(connection, Solids.regularPrismTurtle(name, 450 + 50 * i, 100, 40));
+                annotator.rehearse(GRASP + name);
                 annotator.annotate(GRASP + name);
                 String values = "(<" + GRASP + name + "> <" + SCHUNK + ">)";
                 QueryResults.asList(connection.prepareTupleQuery(SparqlFiles.appendValues(
@@ -66,11 +71,54 @@ public final class EngineWarmUp {
                 QueryResults.asList(connection.prepareTupleQuery(SparqlFiles.appendValues(
                         files.read("brep/triangles.rq"), "?object", List.of("<" + GRASP + name + ">"))).evaluate());
             }
+            // The pair search runs per candidate pair, and a prism of 500 sides has only ~1,000 of
+            // them (a 3,000-sided one has 25,501): without this part the pair path stays in the
+            // JIT's lower tiers and the first large part pays for its compilation (~1 s).
+            String fan = "WarmUpFan";
+            load(connection, OntoBrepWriter.partDocument(fan, fan, Solids.stem(fan), antiparallelFan(FAN_FACES_PER_SIDE)));
+            for (int i = 0; i < 3; i++) {
+                annotator.rehearse(GRASP + fan);
+            }
+            annotator.annotate(GRASP + fan);
         } finally {
             repository.shutDown();
             deleteRecursively(dir);
         }
         return (System.nanoTime() - start) / 1e9;
+    }
+
+    /**
+     * Squares of 10 mm, {@code perSide} facing +x and {@code perSide} facing -x, their normals
+     * tilted about z by -0.4 to +0.4 degrees: every +x face is antiparallel to every -x face
+     * within the 1 degree of the pair search ({@code perSide}² candidate pairs, each needing an
+     * overlap computation), but only faces at the same height overlap ({@code perSide}
+     * conditions, few statements to insert). Not a solid, and it need not be: the annotation
+     * looks at faces only.
+     */
+    static Brep antiparallelFan(int perSide) {
+        Brep brep = new Brep();
+        for (int side = 0; side < 2; side++) {
+            for (int i = 0; i < perSide; i++) {
+                double tilt = Math.toRadians(-0.4 + 0.8 * i / (perSide - 1));
+                Vec3 n = new Vec3(Math.cos(tilt), Math.sin(tilt), 0);
+                if (side == 1) {
+                    n = n.neg();
+                }
+                Vec3 centre = new Vec3(side == 0 ? 50 : -50, 0, 20 * i);
+                Vec3 u = Vec3.Z.cross(n).normalize();
+                Vec3 v = n.cross(u); // (u, v, n) right-handed: the corners run counter-clockwise about n
+                brep.polygonFace(n, false,
+                        centre.add(u.scale(-5)).add(v.scale(-5)), centre.add(u.scale(5)).add(v.scale(-5)),
+                        centre.add(u.scale(5)).add(v.scale(5)), centre.add(u.scale(-5)).add(v.scale(5)));
+            }
+        }
+        return brep;
+    }
+
+    private static void load(RepositoryConnection connection, String turtle) throws IOException {
+        connection.begin();
+        connection.add(new StringReader(turtle), "", RDFFormat.TURTLE);
+        connection.commit();
     }
 
     /** {@link #run} in a background thread of low priority; failures are only logged. */
