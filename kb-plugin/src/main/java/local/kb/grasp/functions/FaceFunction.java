@@ -80,6 +80,24 @@ abstract class FaceFunction implements Function {
     }
 
     ValueExprEvaluationException error(String message) {
-        return new ValueExprEvaluationException(getURI() + ": " + message);
+        return new NoValue(getURI() + ": " + message);
+    }
+
+    /**
+     * The evaluation error of a face function, without a stack trace: RDF4J only reads its
+     * message (a BIND catches it and leaves the variable unbound), and the pair search raises
+     * it for most candidates (see {@link FaceGeometryException}).
+     */
+    static final class NoValue extends ValueExprEvaluationException {
+        private static final long serialVersionUID = 1L;
+
+        NoValue(String message) {
+            super(message);
+        }
+
+        @Override
+        public synchronized Throwable fillInStackTrace() {
+            return this;
+        }
     }
 }
