@@ -25,13 +25,16 @@ import local.kb.grasp.parts.Vec3;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * Runs the annotation, matching and drawing queries on three generated prisms in a throw-away
- * store of the same kind (NativeStore + RDFS inferencer, in a temporary folder), so that the
- * JVM has compiled the query engine, the store and the plugin functions before an operator's
- * first annotation. Why: in a fresh JVM the first annotation of a 3,000-face part takes about
- * 1 s longer than every later one, just for compilation. The real store is never touched, so
- * the warm-up neither waits for nor blocks any request; it only shares the CPU for a few
- * seconds after start-up.
+ * Runs the annotation, matching and drawing queries on three generated prisms and on a fan of
+ * nearly antiparallel faces ({@link #antiparallelFan}) in a throw-away store of the same kind
+ * (NativeStore + RDFS inferencer, in a temporary folder), so that the JVM has compiled the
+ * query engine, the store and the plugin functions before an operator's first annotation.
+ * Why: in a fresh JVM the first annotation of a 3,000-face part takes 1-2 s longer than every
+ * later one, just for compilation. Annotations are repeated as rehearsals
+ * ({@link Annotator#rehearse}, rolled back) because the JIT compiles a method fully only after
+ * thousands of calls, and a removal would cost a re-inference. The real store is never
+ * touched, so the warm-up neither waits for nor blocks any request; it only shares the CPU
+ * for about ten seconds after start-up.
  */
 public final class EngineWarmUp {
     private static final Logger LOG = Logger.getLogger(EngineWarmUp.class.getName());
@@ -39,6 +42,14 @@ public final class EngineWarmUp {
     private static final String SCHUNK = "http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox";
     /** 120 per side: 14,400 candidate pairs, about half a 3,000-sided prism's pair work. */
     static final int FAN_FACES_PER_SIDE = 120;
+    /**
+     * How often each part is annotated and rolled back before its real annotation. HotSpot
+     * compiles a method with its optimising compiler after roughly 10,000-15,000 calls (more
+     * while its queue is busy); a 3,000-sided prism calls the per-edge and per-pair methods
+     * about that often, so the warm-up runs them two to three times as often.
+     */
+    private static final int PRISM_REHEARSALS = 2;
+    private static final int FAN_REHEARSALS = 5;
 
     private EngineWarmUp() {}
 
@@ -63,7 +74,9 @@ public final class EngineWarmUp {
                 // the upload, annotation, matching and drawing paths, caps with many corners included
                 String name = "WarmUpPrism" + i;
                 load(connection, Solids.regularPrismTurtle(name, 450 + 50 * i, 100, 40));
-                annotator.rehearse(GRASP + name);
+                for (int r = 0; r < PRISM_REHEARSALS; r++) {
+                    annotator.rehearse(GRASP + name);
+                }
                 annotator.annotate(GRASP + name);
                 String values = "(<" + GRASP + name + "> <" + SCHUNK + ">)";
                 QueryResults.asList(connection.prepareTupleQuery(SparqlFiles.appendValues(
@@ -76,7 +89,7 @@ public final class EngineWarmUp {
             // JIT's lower tiers and the first large part pays for its compilation (~1 s).
             String fan = "WarmUpFan";
             load(connection, OntoBrepWriter.partDocument(fan, fan, Solids.stem(fan), antiparallelFan(FAN_FACES_PER_SIDE)));
-            for (int i = 0; i < 3; i++) {
+            for (int r = 0; r < FAN_REHEARSALS; r++) {
                 annotator.rehearse(GRASP + fan);
             }
             annotator.annotate(GRASP + fan);

@@ -46,8 +46,17 @@ public final class AnnotationBenchmark {
     private final SparqlFiles files = SparqlFiles.ofProject();
     private final List<String> report = new ArrayList<>();
 
-    /** No argument: the full benchmark in a fresh JVM; {@code --after-warm-up}: the first annotations after the server's start-up warm-up. */
+    /**
+     * No argument: the full benchmark in a fresh JVM; {@code --after-warm-up}: the first
+     * annotations after the server's start-up warm-up; {@code --write-prism FILE}: the prism's
+     * Turtle only.
+     */
     public static void main(String[] args) throws Exception {
+        if (args.length == 2 && args[0].equals("--write-prism")) {
+            // for scripts/bench.mjs's HTTP step: the same part, uploaded to a running server
+            Files.writeString(Path.of(args[1]), Solids.regularPrismTurtle("RegularPrism3000", 3000, 500, 100));
+            return;
+        }
         new AnnotationBenchmark().run(Arrays.asList(args).contains("--after-warm-up"));
     }
 
