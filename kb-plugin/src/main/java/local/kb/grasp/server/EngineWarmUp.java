@@ -60,15 +60,7 @@ public final class EngineWarmUp {
         SailRepository repository = new SailRepository(new SchemaCachingRDFSInferencer(new NativeStore(dir.toFile())));
         repository.init();
         try (RepositoryConnection connection = repository.getConnection()) {
-            connection.begin();
-            try (Stream<Path> walk = Files.walk(ontologiesDir)) {
-                // the vocabularies and grippers, not the demo parts
-                for (Path p : walk.filter(p -> p.toString().endsWith(".ttl") && !p.startsWith(ontologiesDir.resolve("parts")))
-                        .sorted().toList()) {
-                    connection.add(p.toFile(), RDFFormat.TURTLE);
-                }
-            }
-            connection.commit();
+            loadVocabularies(connection, ontologiesDir);
             Annotator annotator = new Annotator(connection, files);
             for (int i = 0; i < 3; i++) {
                 // the upload, annotation, matching and drawing paths, caps with many corners included
@@ -126,6 +118,18 @@ public final class EngineWarmUp {
             }
         }
         return brep;
+    }
+
+    /** The vocabularies, grippers and workcell of {@code ontologiesDir}, not the demo parts, in one transaction. */
+    static void loadVocabularies(RepositoryConnection connection, Path ontologiesDir) throws IOException {
+        connection.begin();
+        try (Stream<Path> walk = Files.walk(ontologiesDir)) {
+            for (Path p : walk.filter(p -> p.toString().endsWith(".ttl") && !p.startsWith(ontologiesDir.resolve("parts")))
+                    .sorted().toList()) {
+                connection.add(p.toFile(), RDFFormat.TURTLE);
+            }
+        }
+        connection.commit();
     }
 
     private static void load(RepositoryConnection connection, String turtle) throws IOException {

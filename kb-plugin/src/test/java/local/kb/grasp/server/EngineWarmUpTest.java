@@ -6,12 +6,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.io.StringReader;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
-import java.util.stream.Stream;
 
 import org.eclipse.rdf4j.model.Literal;
 import org.eclipse.rdf4j.query.BindingSet;
@@ -50,13 +47,8 @@ class EngineWarmUpTest {
         repository = new SailRepository(new SchemaCachingRDFSInferencer(new MemoryStore()));
         repository.init();
         connection = repository.getConnection();
+        EngineWarmUp.loadVocabularies(connection, files.root().resolveSibling("ontologies"));
         connection.begin();
-        Path ontologies = files.root().resolveSibling("ontologies");
-        try (Stream<Path> walk = Files.walk(ontologies)) {
-            for (Path p : walk.filter(p -> p.toString().endsWith(".ttl") && !p.startsWith(ontologies.resolve("parts"))).sorted().toList()) {
-                connection.add(p.toFile(), RDFFormat.TURTLE);
-            }
-        }
         connection.add(new StringReader(OntoBrepWriter.partDocument("TestFan", "TestFan", "test-fan",
                 EngineWarmUp.antiparallelFan(PER_SIDE))), "", RDFFormat.TURTLE);
         connection.commit();
