@@ -16,9 +16,13 @@
   <properties>
     <maven.compiler.release>17</maven.compiler.release>
     <project.build.sourceEncoding>UTF-8</project.build.sourceEncoding>
-    <rdf4j.version>5.2.2</rdf4j.version>
-    <!-- 5.2.2 of these two is not served by the registry; 5.2.1 works beside 5.2.2 -->
-    <rdf4j.resultio.version>5.2.1</rdf4j.resultio.version>
+    <!-- 5.2.0: the newest release of the LMDB store (the product's store) on Maven Central, and
+         it must match the rest of RDF4J: with rdf4j-model 5.2.2, SimpleIRI.equals reads a field
+         that the LMDB store's lazily decoded IRIs fill only on demand (NullPointerException in
+         property paths). -->
+    <rdf4j.version>5.2.0</rdf4j.version>
+    <rdf4j.resultio.version>${rdf4j.version}</rdf4j.resultio.version>
+    <rdf4j.lmdb.version>${rdf4j.version}</rdf4j.lmdb.version>
     <jts.version>1.20.0</jts.version>
     <commons-math3.version>3.6.1</commons-math3.version>
     <jena.version>5.6.0</jena.version>

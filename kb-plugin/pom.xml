@@ -33,7 +33,16 @@
 
     <!-- RDF4J: provided by a stock RDF4J Server, bundled only into the embedded server jar -->
     <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-repository-sail</artifactId></dependency>
-    <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-sail-nativerdf</artifactId></dependency>
+    <!-- The product's store: LMDB (crash-safe commits; the NativeStore cannot reopen after a kill
+         during a commit, RDF4J GH-5843). 5.2.0 is the newest served; it runs beside RDF4J 5.2.2. -->
+    <dependency>
+      <groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-sail-lmdb</artifactId>
+      <version>${rdf4j.lmdb.version}</version>
+      <exclusions>
+        <!-- a stray compile-scope dependency of 5.2.0 that drags JUnit 4 and test models in -->
+        <exclusion><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-model-testsuite</artifactId></exclusion>
+      </exclusions>
+    </dependency>
     <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-sail-memory</artifactId></dependency>
     <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-sail-inferencer</artifactId></dependency>
     <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-queryparser-sparql</artifactId></dependency>

@@ -1,22 +1,61 @@
-# Removes geometric conditions that contain a face which no longer belongs to any shell
-# (its part was deleted or replaced by other means than parts/delete.ru, which removes a
-# part's conditions itself), so annotating never keeps stale conditions.
+# Removes geometric conditions that must not stay, so that annotating never keeps stale ones:
+#  1. conditions that contain a face which no longer belongs to any shell (its part was deleted
+#     or replaced by other means than parts/delete.ru, which removes a part's conditions itself);
+#  2. conditions of the annotated object(s) whose IRI is not the one DESIGN.md's rule mints
+#     (<namespace of the first face> + class local name + "_" + face local name ["-" + second
+#     face local name]): conditions of an earlier version were named from local names alone
+#     (grasp:CylindricalFaceOutwards_BearingRing_Face1), so two parts whose local names coincide
+#     shared, and merged, one condition. The later files of the sequence mint them anew.
 # Runs first in the annotation sequence (files NN-*.ru, in name order).
-# Cheap on purpose, since it runs on every annotation: it starts from the five condition
-# classes and asks one question per face (is it in a shell?); only stale conditions are
-# read in full. (A removal makes RDF4J's RDFS inferencer re-infer, so the usual case,
-# nothing stale, must delete nothing.)
+# Cheap on purpose, since it runs on every annotation: branch 1 starts from the five condition
+# classes and asks one question per face (is it in a shell?); branch 2 rebuilds one IRI per
+# condition of the object's faces (per pair of faces for the two-face classes). Only the
+# conditions to remove are read in full.
+# One object: a client may insert `VALUES ?object { <iri> }` at the `#@restrict ?object` line
+# (branch 1 always looks at the whole store). Unchanged, every object is checked.
 PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
 PREFIX grasp: <http://kb.local/rest/kb/bd-thesis-dev.owl#>
+PREFIX smerobotics: <http://kb.local/rest/kb/smerobotics.owl#>
 
 DELETE { ?condition ?property ?value }
 WHERE {
-  VALUES ?conditionClass {
-    grasp:TwoParallelPlanarFacesOutwards grasp:TwoParallelPlanarFacesInwards
-    grasp:CylindricalFaceOutwards grasp:CylindricalFaceInwards grasp:PlanarFaceOutwards
+  {
+    VALUES ?conditionClass {
+      grasp:TwoParallelPlanarFacesOutwards grasp:TwoParallelPlanarFacesInwards
+      grasp:CylindricalFaceOutwards grasp:CylindricalFaceInwards grasp:PlanarFaceOutwards
+    }
+    ?condition a ?conditionClass ;
+      cad:contains ?face .
+    FILTER NOT EXISTS { ?shell cad:contains ?face }
   }
-  ?condition a ?conditionClass ;
-    cad:contains ?face .
-  FILTER NOT EXISTS { ?shell cad:contains ?face }
+  UNION
+  {
+    #@restrict ?object
+    ?object smerobotics:shape ?compound .
+    ?compound cad:contains ?solid .
+    ?solid cad:boundedBy ?shell .
+    ?shell cad:contains ?face .
+    {
+      VALUES ?conditionClass { grasp:CylindricalFaceOutwards grasp:CylindricalFaceInwards grasp:PlanarFaceOutwards }
+      ?condition cad:contains ?face ;
+        a ?conditionClass .
+      BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")),
+          STRAFTER(STR(?conditionClass), "#"),
+          "_", IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")))) AS ?minted)
+    }
+    UNION
+    {
+      VALUES ?conditionClass { grasp:TwoParallelPlanarFacesOutwards grasp:TwoParallelPlanarFacesInwards }
+      ?condition cad:contains ?face ;
+        a ?conditionClass ;
+        cad:contains ?other .
+      FILTER (STR(?face) < STR(?other))
+      BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")),
+          STRAFTER(STR(?conditionClass), "#"),
+          "_", IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")),
+          "-", IF(CONTAINS(STR(?other), "#"), STRAFTER(STR(?other), "#"), REPLACE(STR(?other), "^.*/", "")))) AS ?minted)
+    }
+    FILTER (?condition != ?minted)
+  }
   ?condition ?property ?value .
 }

@@ -29,6 +29,10 @@
 #   matching then fails its area check ("missing value") instead of hiding the face.
 #   Existing conditions are skipped.
 #
+# Condition IRIs follow DESIGN.md: minted in the namespace of the (first) face, e.g.
+# <…/bearing-ring.owl#PlanarFaceOutwards_Face3>, <…#TwoParallelPlanarFacesOutwards_Face1-Face2>
+# (faces ordered by IRI string), never from local names alone.
+#
 # One object: a client may insert `VALUES ?object { <iri> }` at each `#@restrict ?object`
 # line. Unchanged, the update annotates every object in the store. Idempotent.
 PREFIX rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#>
@@ -99,16 +103,20 @@ WHERE {
     BIND (kbf:overlappingArea(?f1, ?f2) AS ?overlappingArea)
     FILTER (?overlappingArea > 0)
     # the surface normals themselves are opposite only when both faces have the same orientation
-    OPTIONAL { ?f1 cad:representedBy/cad:directionNormal ?n1 }
-    OPTIONAL { ?f2 cad:representedBy/cad:directionNormal ?n2 }
+    # (a filtered OPTIONAL rather than IF(…, ?n1, ?unbound): RDF4J 5.0's LMDB store fails on the latter)
     OPTIONAL { ?f1 cad:hasForwardOrientation ?forward1 }
     OPTIONAL { ?f2 cad:hasForwardOrientation ?forward2 }
-    BIND (IF(COALESCE(?forward1, true) = COALESCE(?forward2, true), ?n1, ?none) AS ?oppositeNormal1)
-    BIND (IF(COALESCE(?forward1, true) = COALESCE(?forward2, true), ?n2, ?none) AS ?oppositeNormal2)
-    BIND (IRI(CONCAT(STR(?conditionClass), "_",
-        IF(CONTAINS(STR(?object), "#"), STRAFTER(STR(?object), "#"), REPLACE(STR(?object), "^.*/", "")), "_",
-        IF(CONTAINS(STR(?f1), "#"), STRAFTER(STR(?f1), "#"), REPLACE(STR(?f1), "^.*/", "")), "-",
-        IF(CONTAINS(STR(?f2), "#"), STRAFTER(STR(?f2), "#"), REPLACE(STR(?f2), "^.*/", "")))) AS ?condition)
+    OPTIONAL {
+      ?f1 cad:representedBy/cad:directionNormal ?oppositeNormal1 .
+      ?f2 cad:representedBy/cad:directionNormal ?oppositeNormal2 .
+      FILTER (COALESCE(?forward1, true) = COALESCE(?forward2, true))
+    }
+    # DESIGN.md's rule: in the namespace of the first face (faces ordered by IRI), never from local
+    # names alone (parts of different files share local names such as Face1)
+    BIND (IRI(CONCAT(IF(CONTAINS(STR(?f1), "#"), CONCAT(STRBEFORE(STR(?f1), "#"), "#"), REPLACE(STR(?f1), "[^/]*$", "")),
+        STRAFTER(STR(?conditionClass), "#"),
+        "_", IF(CONTAINS(STR(?f1), "#"), STRAFTER(STR(?f1), "#"), REPLACE(STR(?f1), "^.*/", "")),
+        "-", IF(CONTAINS(STR(?f2), "#"), STRAFTER(STR(?f2), "#"), REPLACE(STR(?f2), "^.*/", "")))) AS ?condition)
   }
   UNION
   {
@@ -119,9 +127,8 @@ WHERE {
     ?shell cad:contains ?face .
     ?face cad:representedBy ?plane .
     ?plane rdf:type cad:Plane .
-    BIND (IRI(CONCAT(STR(grasp:PlanarFaceOutwards), "_",
-        IF(CONTAINS(STR(?object), "#"), STRAFTER(STR(?object), "#"), REPLACE(STR(?object), "^.*/", "")), "_",
-        IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")))) AS ?planarCondition)
+    BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")),
+        "PlanarFaceOutwards_", IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")))) AS ?planarCondition)
     FILTER NOT EXISTS { ?planarCondition cad:contains ?face }
     BIND (kbf:faceArea(?face) AS ?area)
   }

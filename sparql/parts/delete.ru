@@ -1,10 +1,12 @@
 # Deletes a part with everything it owns: its geometric conditions, every node of its
 # OntoBREP shape (compound, solids, shells, faces, wires, edges, vertices, points,
 # surfaces, curves, directions, triangulations, triangles) with all their statements and
-# the statements that point at them, and the object's own statements.
+# the statements that point at them, the header of the file it came from, and the object's own
+# statements: afterwards nothing in the part's namespace remains.
 # A client fills EVERY `VALUES ?object { }` block with the part's IRI; unchanged (empty
 # VALUES) it deletes nothing.
 PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#>
+PREFIX owl: <http://www.w3.org/2002/07/owl#>
 PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
 PREFIX grasp: <http://kb.local/rest/kb/bd-thesis-dev.owl#>
 PREFIX smerobotics: <http://kb.local/rest/kb/smerobotics.owl#>
@@ -22,7 +24,24 @@ WHERE {
   ?condition ?p ?o .
 } ;
 
-# 2. every node of its shape: the node's statements and the statements pointing at it
+# 2. the header of the file its shape came from (`<namespace without #> a owl:Ontology`, e.g.
+#    <http://kb.local/rest/kb/cad/bearing-ring.owl>), unless another object's shape still lives in
+#    that namespace (the parts of one imported assembly share it)
+DELETE { ?document ?p ?o }
+WHERE {
+  VALUES ?object { }
+  ?object smerobotics:shape ?compound .
+  BIND (IF(CONTAINS(STR(?compound), "#"), CONCAT(STRBEFORE(STR(?compound), "#"), "#"), REPLACE(STR(?compound), "[^/]*$", "")) AS ?namespace)
+  BIND (IRI(SUBSTR(?namespace, 1, STRLEN(?namespace) - 1)) AS ?document)
+  ?document a owl:Ontology ;
+    ?p ?o .
+  FILTER NOT EXISTS {
+    ?other smerobotics:shape ?otherCompound .
+    FILTER (?other != ?object && STRSTARTS(STR(?otherCompound), ?namespace))
+  }
+} ;
+
+# 3. every node of its shape: the node's statements and the statements pointing at it
 #    (one operation, so the shape is walked before anything of it is deleted)
 DELETE { ?node ?p ?o . ?s ?q ?node }
 WHERE {
@@ -34,7 +53,7 @@ WHERE {
   { ?node ?p ?o } UNION { ?s ?q ?node }
 } ;
 
-# 3. the object itself
+# 4. the object itself
 DELETE { ?object ?p ?o }
 WHERE {
   VALUES ?object { }

@@ -35,8 +35,8 @@ public final class Annotator {
 
     /**
      * Runs the same annotation and rolls it back: the store is left as it was. For the
-     * start-up warm-up, which needs the engine's hot paths run many times without paying for
-     * a removal (any removal makes the RDFS inferencer re-infer the whole store).
+     * start-up warm-up, which needs the engine's hot paths run many times on the same part
+     * without deleting its conditions between the runs.
      */
     public void rehearse(String objectIri) {
         run(objectIri, false);

@@ -14,8 +14,6 @@ import org.eclipse.rdf4j.query.QueryResults;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.repository.sail.SailRepository;
 import org.eclipse.rdf4j.rio.RDFFormat;
-import org.eclipse.rdf4j.sail.inferencer.fc.SchemaCachingRDFSInferencer;
-import org.eclipse.rdf4j.sail.nativerdf.NativeStore;
 
 import local.kb.grasp.annotation.Annotator;
 import local.kb.grasp.parts.Brep;
@@ -27,12 +25,13 @@ import local.kb.grasp.sparql.SparqlFiles;
 /**
  * Runs the annotation, matching and drawing queries on three generated prisms and on a fan of
  * nearly antiparallel faces ({@link #antiparallelFan}) in a throw-away store of the same kind
- * (NativeStore + RDFS inferencer, in a temporary folder), so that the JVM has compiled the
+ * (the LMDB store of {@link KnowledgeBaseStore}, in a temporary folder), so that the JVM has compiled the
  * query engine, the store and the plugin functions before an operator's first annotation.
  * Why: in a fresh JVM the first annotation of a 3,000-face part takes 1-2 s longer than every
  * later one, just for compilation. Annotations are repeated as rehearsals
  * ({@link Annotator#rehearse}, rolled back) because the JIT compiles a method fully only after
- * thousands of calls, and a removal would cost a re-inference. The real store is never
+ * thousands of calls, and a rollback leaves the part ready for the next run without deleting
+ * its conditions again. The real store is never
  * touched, so the warm-up neither waits for nor blocks any request; it only shares the CPU
  * for about ten seconds after start-up.
  */
@@ -57,8 +56,7 @@ public final class EngineWarmUp {
     public static double run(SparqlFiles files, Path ontologiesDir) throws IOException {
         long start = System.nanoTime();
         Path dir = Files.createTempDirectory("kb-warm-up");
-        SailRepository repository = new SailRepository(new SchemaCachingRDFSInferencer(new NativeStore(dir.toFile())));
-        repository.init();
+        SailRepository repository = KnowledgeBaseStore.open(dir);
         try (RepositoryConnection connection = repository.getConnection()) {
             loadVocabularies(connection, ontologiesDir);
             Annotator annotator = new Annotator(connection, files);

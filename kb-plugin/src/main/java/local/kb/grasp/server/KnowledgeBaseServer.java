@@ -3,8 +3,8 @@ package local.kb.grasp.server;
 import com.sun.net.httpserver.HttpServer;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.sail.SailRepository;
-import org.eclipse.rdf4j.sail.inferencer.fc.SchemaCachingRDFSInferencer;
-import org.eclipse.rdf4j.sail.nativerdf.NativeStore;
+
+import local.kb.grasp.sparql.SparqlFiles;
 
 import java.io.IOException;
 import java.net.InetSocketAddress;
@@ -19,7 +19,8 @@ import java.util.logging.Level;
 import java.util.logging.Logger;
 
 /**
- * The embedded knowledge base: a NativeStore with RDFS inference (repository {@code kb}) behind the RDF4J
+ * The embedded knowledge base: an LMDB store without inference (repository {@code kb}, see
+ * {@link KnowledgeBaseStore}) behind the RDF4J
  * REST protocol, plus the GUI at {@code /}. Start from code with {@link #start(StoreConfig)} (port 0 for
  * an ephemeral port, then {@link #port()}), or from the command line with {@link #main(String[])}.
  */
@@ -51,15 +52,14 @@ public final class KnowledgeBaseServer implements AutoCloseable {
     /** Opens (or creates) the store, loads the ontologies on first start and starts listening. */
     public static KnowledgeBaseServer start(StoreConfig config) throws IOException {
         Files.createDirectories(config.dataDir());
-        NativeStore nativeStore = new NativeStore(config.dataDir().resolve(StoreConfig.REPOSITORY_ID).toFile(), "spoc,posc,cspo");
-        nativeStore.setForceSync(true);
-        SailRepository repository = new SailRepository(new SchemaCachingRDFSInferencer(nativeStore));
-        repository.init();
+        SailRepository repository = KnowledgeBaseStore.open(config.dataDir().resolve(StoreConfig.REPOSITORY_ID));
         HttpServer http = null;
         ExecutorService workers = null;
         ApiRouter router;
         try {
             OntologyLoader.loadOnFirstStart(repository, config.ontologiesDir(), config.dataDir());
+            KnowledgeBaseStore.dropTemporaryUploadGraphs(repository);
+            migrateConditionIris(repository);
             http = HttpServer.create(new InetSocketAddress(config.host(), config.port()), 64);
             workers = Executors.newFixedThreadPool(config.threads(), threadFactory());
             String hint = "/repositories/" + StoreConfig.REPOSITORY_ID;
@@ -74,6 +74,18 @@ public final class KnowledgeBaseServer implements AutoCloseable {
             throw e;
         }
         return new KnowledgeBaseServer(config, repository, http, router, workers);
+    }
+
+    /** {@link ConditionIriMigration}, when the server runs in a checkout (it needs the sparql/ files). */
+    private static void migrateConditionIris(Repository repository) {
+        SparqlFiles files;
+        try {
+            files = SparqlFiles.ofProject();
+        } catch (IllegalStateException e) {
+            LOG.warning("no sparql/ folder found from the working directory: conditions of earlier versions are not renamed");
+            return;
+        }
+        ConditionIriMigration.run(repository, files);
     }
 
     private static ThreadFactory threadFactory() {

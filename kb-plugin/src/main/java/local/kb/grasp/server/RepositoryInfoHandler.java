@@ -55,7 +55,7 @@ final class RepositoryInfoHandler {
         String url = Exchanges.requestUrl(ex).replaceAll("/+$", "");
         b.addBinding("uri", VF.createIRI(url + "/" + StoreConfig.REPOSITORY_ID));
         b.addBinding("id", VF.createLiteral(StoreConfig.REPOSITORY_ID));
-        b.addBinding("title", VF.createLiteral("Grasp planning knowledge base (NativeStore + RDFS)"));
+        b.addBinding("title", VF.createLiteral("Grasp planning knowledge base (LMDB store)"));
         b.addBinding("readable", VF.createLiteral(true));
         b.addBinding("writable", VF.createLiteral(true));
         table(ex, List.of("uri", "id", "title", "readable", "writable"), List.of(b));

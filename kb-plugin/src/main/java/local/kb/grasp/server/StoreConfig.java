@@ -13,7 +13,7 @@ import java.util.function.Function;
  *
  * @param host                bind address ({@code HOST}, default 127.0.0.1: loopback only)
  * @param port                TCP port ({@code PORT}, default 7200; 0 = ephemeral)
- * @param dataDir             where the NativeStore lives ({@code DATA_DIR}, default ./data)
+ * @param dataDir             where the store lives (LMDB, in DATA_DIR/kb) ({@code DATA_DIR}, default ./data)
  * @param ontologiesDir       loaded on first start ({@code ONTOLOGIES_DIR}, default ./ontologies)
  * @param staticDir           GUI files served at / ({@code STATIC_DIR}; default ./frontend/dist/browser if
  *                            it exists); {@code null} = serve the built-in status page

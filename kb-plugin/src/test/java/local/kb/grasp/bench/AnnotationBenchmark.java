@@ -16,8 +16,6 @@ import org.eclipse.rdf4j.query.QueryResults;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.repository.sail.SailRepository;
 import org.eclipse.rdf4j.rio.RDFFormat;
-import org.eclipse.rdf4j.sail.inferencer.fc.SchemaCachingRDFSInferencer;
-import org.eclipse.rdf4j.sail.nativerdf.NativeStore;
 
 import local.kb.grasp.annotation.Annotator;
 import local.kb.grasp.parts.Brep;
@@ -25,11 +23,12 @@ import local.kb.grasp.parts.OntoBrepWriter;
 import local.kb.grasp.parts.Solids;
 import local.kb.grasp.parts.Vec3;
 import local.kb.grasp.server.EngineWarmUp;
+import local.kb.grasp.server.KnowledgeBaseStore;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
  * The scale targets of the knowledge base (docs/benchmarks.md), measured on the product's
- * store stack (NativeStore + RDFS inferencer) with the product's query files, each against
+ * store ({@link KnowledgeBaseStore}: LMDB, no inference) with the product's query files, each against
  * a baseline run on the same store in the same run. Prints its figures; asserts nothing
  * about time. Run: {@code npm run bench}.
  */
@@ -67,8 +66,7 @@ public final class AnnotationBenchmark {
             report.add(String.format(Locale.ROOT, "after the server's start-up warm-up (%.1f s, in the background):", seconds));
         }
         Path dir = Files.createTempDirectory("kb-bench");
-        SailRepository repository = new SailRepository(new SchemaCachingRDFSInferencer(new NativeStore(dir.toFile())));
-        repository.init();
+        SailRepository repository = KnowledgeBaseStore.open(dir);
         try (RepositoryConnection connection = repository.getConnection()) {
             loadVocabularies(connection);
             if (afterWarmUp) {
@@ -83,7 +81,7 @@ public final class AnnotationBenchmark {
             deleteRecursively(dir);
         }
         System.out.println();
-        System.out.println("== summary (NativeStore + SchemaCachingRDFSInferencer, " + Runtime.getRuntime().availableProcessors() + " cores)");
+        System.out.println("== summary (LMDB store, no inference, " + Runtime.getRuntime().availableProcessors() + " cores)");
         report.forEach(System.out::println);
     }
 

@@ -21,7 +21,6 @@ import org.eclipse.rdf4j.query.QueryResults;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.repository.sail.SailRepository;
 import org.eclipse.rdf4j.rio.RDFFormat;
-import org.eclipse.rdf4j.sail.inferencer.fc.SchemaCachingRDFSInferencer;
 import org.eclipse.rdf4j.sail.memory.MemoryStore;
 import org.junit.jupiter.api.Test;
 
@@ -29,8 +28,8 @@ import local.kb.grasp.jena.GraspFunctionsForJena;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * The same query files on two engines over the same data: RDF4J (with RDFS inference, as
- * the product runs) and Jena ARQ (no inference at all, with the plugin's functions
+ * The same query files on two engines over the same data: RDF4J (asserted statements only, as
+ * the product runs) and Jena ARQ (no inference either, with the plugin's functions
  * registered). Both must infer the same conditions and the same matches — which also shows
  * the queries rely on nothing but standard SPARQL, the plugin's functions and asserted data.
  */
@@ -46,7 +45,7 @@ class JenaPortabilityTest {
     void conditionsAndMatchesAgreeBetweenRdf4jAndJena() throws Exception {
         List<Path> ontologyFiles = ontologyFiles();
 
-        SailRepository rdf4j = new SailRepository(new SchemaCachingRDFSInferencer(new MemoryStore()));
+        SailRepository rdf4j = new SailRepository(new MemoryStore());
         rdf4j.init();
         Dataset jena = DatasetFactory.createTxnMem();
         GraspFunctionsForJena.register();

@@ -92,7 +92,7 @@ class AnnotationGeometryCasesTest {
         Map<String, Map<String, Double>> conditions = annotate("TiltedFaces", part);
 
         List<String> pairs = conditions.keySet().stream().filter(k -> k.contains("TwoParallel")).toList();
-        assertEquals(List.of(DemoKnowledgeBase.GRASP + "TwoParallelPlanarFacesOutwards_TiltedFaces_Face1-Face2"), pairs);
+        assertEquals(List.of("http://kb.local/rest/kb/cad/test-tiltedfaces.owl#TwoParallelPlanarFacesOutwards_Face1-Face2"), pairs);
         // gap along the mean outward normal from Face1's first corner to Face2's (both on x = y = -10):
         // 30 * (1 + cos 0.5°) / 2
         double theta = Math.toRadians(0.5);

@@ -3,6 +3,7 @@ package local.kb.grasp.queries;
 import static local.kb.grasp.queries.DemoKnowledgeBase.face;
 import static local.kb.grasp.queries.DemoKnowledgeBase.object;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
@@ -135,14 +136,23 @@ class AnnotationTest {
 
     @Test
     void conditionIrisFollowTheNamingRule() {
-        // class local name _ object local name _ face local name(s), the two ordered by IRI string
+        // DESIGN.md: the face's namespace + class local name _ face local name(s), the two ordered by IRI string
+        String cubeNs = "http://kb.local/rest/kb/cad/cube-block.owl#";
         Map<String, Map<String, Value>> cube = conditionsOf("CubeBlock");
-        assertTrue(cube.containsKey(DemoKnowledgeBase.GRASP + "TwoParallelPlanarFacesOutwards_CubeBlock_Face1-Face2"), cube.keySet()::toString);
-        assertTrue(cube.containsKey(DemoKnowledgeBase.GRASP + "PlanarFaceOutwards_CubeBlock_Face6"));
+        assertTrue(cube.containsKey(cubeNs + "TwoParallelPlanarFacesOutwards_Face1-Face2"), cube.keySet()::toString);
+        assertTrue(cube.containsKey(cubeNs + "PlanarFaceOutwards_Face6"));
+        String devNs = "http://kb.local/rest/kb/cad/grasp-dev-obj.owl#";
         Map<String, Map<String, Value>> dev = conditionsOf("GraspDevObj");
         // "Face10" sorts before "Face4" as a string
-        assertTrue(dev.containsKey(DemoKnowledgeBase.GRASP + "TwoParallelPlanarFacesOutwards_GraspDevObj_Face10-Face4"), dev.keySet()::toString);
-        assertTrue(dev.containsKey(DemoKnowledgeBase.GRASP + "CylindricalFaceInwards_GraspDevObj_Face7"));
+        assertTrue(dev.containsKey(devNs + "TwoParallelPlanarFacesOutwards_Face10-Face4"), dev.keySet()::toString);
+        assertTrue(dev.containsKey(devNs + "CylindricalFaceInwards_Face7"));
+        // every condition of every demo part: exactly the minted form, no other
+        for (String part : List.of("CubeBlock", "CylinderBasic", "GraspDevObj", "BearingRing", "SlottedBlock", "FlangedShaft")) {
+            for (Map.Entry<String, Map<String, Value>> c : conditionsOf(part).entrySet()) {
+                assertTrue(c.getKey().startsWith("http://kb.local/rest/kb/cad/"), c.getKey());
+                assertFalse(c.getKey().contains("_" + part + "_"), c.getKey());
+            }
+        }
     }
 
     @Test

@@ -11,14 +11,13 @@ import java.util.stream.Stream;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.repository.sail.SailRepository;
 import org.eclipse.rdf4j.rio.RDFFormat;
-import org.eclipse.rdf4j.sail.inferencer.fc.SchemaCachingRDFSInferencer;
 import org.eclipse.rdf4j.sail.memory.MemoryStore;
 
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * A real RDF4J repository with the same sail stack as the product's store (RDFS inference
- * over a store) holding every file of {@code ontologies/}: vocabularies, grippers,
+ * A real RDF4J repository that, like the product's store, holds asserted statements only (no
+ * inference), with every file of {@code ontologies/}: vocabularies, grippers,
  * workcell and demo parts.
  */
 final class DemoKnowledgeBase implements AutoCloseable {
@@ -28,7 +27,7 @@ final class DemoKnowledgeBase implements AutoCloseable {
     static final String VACUUM = SMEROBOTICS + "VacuumGripperSC30";
 
     final SparqlFiles files = SparqlFiles.ofProject();
-    final SailRepository repository = new SailRepository(new SchemaCachingRDFSInferencer(new MemoryStore()));
+    final SailRepository repository = new SailRepository(new MemoryStore());
     final RepositoryConnection connection;
 
     DemoKnowledgeBase() {

@@ -108,7 +108,7 @@ class MatchingTest {
         assertEquals(2, valid(modes).size());
         GraspMode invalid = modes.get(2);
         assertFalse(invalid.valid());
-        assertEquals(GRASP + "TwoParallelPlanarFacesOutwards_CubeBlock_Face1-Face2", invalid.condition());
+        assertEquals("http://kb.local/rest/kb/cad/cube-block.owl#TwoParallelPlanarFacesOutwards_Face1-Face2", invalid.condition());
         assertEquals(List.of("face " + face("cube-block", 1) + " is noGrasp"), invalid.reasons());
 
         List<GraspMode> suction = planner.plan(object("CubeBlock"), VACUUM);
@@ -181,7 +181,7 @@ class MatchingTest {
     @Test
     void missingValueFailsTheCheck() {
         use(annotated());
-        String condition = GRASP + "PlanarFaceOutwards_CubeBlock_Face3";
+        String condition = "http://kb.local/rest/kb/cad/cube-block.owl#PlanarFaceOutwards_Face3";
         kb.connection.prepareUpdate("PREFIX cad: <http://kb.local/rest/kb/cad.owl#> DELETE WHERE { <" + condition + "> cad:area ?a }")
                 .execute();
         List<GraspMode> modes = planner.plan(object("CubeBlock"), VACUUM);

@@ -16,7 +16,6 @@ import org.eclipse.rdf4j.query.QueryResults;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.repository.sail.SailRepository;
 import org.eclipse.rdf4j.rio.RDFFormat;
-import org.eclipse.rdf4j.sail.inferencer.fc.SchemaCachingRDFSInferencer;
 import org.eclipse.rdf4j.sail.memory.MemoryStore;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
@@ -44,7 +43,7 @@ class EngineWarmUpTest {
 
     @BeforeEach
     void open() throws IOException {
-        repository = new SailRepository(new SchemaCachingRDFSInferencer(new MemoryStore()));
+        repository = new SailRepository(new MemoryStore());
         repository.init();
         connection = repository.getConnection();
         EngineWarmUp.loadVocabularies(connection, files.root().resolveSibling("ontologies"));

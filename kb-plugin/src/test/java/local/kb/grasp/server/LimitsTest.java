@@ -33,7 +33,7 @@ class LimitsTest {
             });
             Thread.sleep(300);
             long q0 = System.nanoTime();
-            HttpResponse<String> small = f.query("ASK { <http://example.org/test#g1> a <http://example.org/test#Device> }", "text/plain");
+            HttpResponse<String> small = f.query("ASK { <http://example.org/test#g1> a <http://example.org/test#Gripper> }", "text/plain");
             long smallMillis = TimeUnit.NANOSECONDS.toMillis(System.nanoTime() - q0);
             assertEquals(200, small.statusCode());
             assertEquals("true", small.body().trim());

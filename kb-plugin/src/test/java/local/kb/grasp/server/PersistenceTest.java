@@ -33,6 +33,20 @@ class PersistenceTest {
     }
 
     @Test
+    void temporaryUploadGraphsLeftByAStoppedServerAreDroppedAtStart() throws Exception {
+        try (ServerFixture f = new ServerFixture()) {
+            // an upload interrupted between its steps (GUI: upload into <urn:upload:…>, check, move)
+            f.upload("text/turtle", "<urn:part> <urn:p> 1, 2 .", "context=" + ServerFixture.enc("<urn:upload:1234>"));
+            f.upload("text/turtle", "<urn:keep> <urn:p> 3 .", "context=" + ServerFixture.enc("<urn:other:graph>"));
+            assertEquals(ServerFixture.ONTOLOGY_TRIPLES + 3, f.size());
+            f.restart();
+            assertEquals(ServerFixture.ONTOLOGY_TRIPLES + 1, f.size(), "the temporary graph is gone, the other named graph stays");
+            assertEquals("false", f.query("ASK { GRAPH <urn:upload:1234> { ?s ?p ?o } }", "text/plain").body().trim());
+            assertEquals("true", f.query("ASK { GRAPH <urn:other:graph> { <urn:keep> ?p 3 } }", "text/plain").body().trim());
+        }
+    }
+
+    @Test
     void missingOntologyFolderStartsEmpty() throws Exception {
         try (ServerFixture f = new ServerFixture(c -> c.withOntologiesDir(c.ontologiesDir().resolve("does-not-exist")))) {
             assertEquals(0, f.size());

@@ -24,10 +24,15 @@ import static local.kb.grasp.server.ServerFixture.EX;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-/** Queries over the two test ontology files (5 explicit triples; ex:g1, ex:g2 are inferred ex:Device). */
+/**
+ * Queries over the two test ontology files (5 explicit triples; ex:g1, ex:g2 are ex:Gripper, a
+ * subclass of ex:Device). The store holds asserted statements only: a query asks for the class
+ * hierarchy with {@code rdf:type/rdfs:subClassOf*}.
+ */
 class QueryEndpointTest {
     static ServerFixture f;
-    static final String DEVICES = "PREFIX ex: <" + EX + "> SELECT ?g WHERE { ?g a ex:Device } ORDER BY ?g";
+    static final String DEVICES = "PREFIX ex: <" + EX + "> PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#> "
+            + "SELECT ?g WHERE { ?g a/rdfs:subClassOf* ex:Device } ORDER BY ?g";
     static final String CONSTRUCT = "PREFIX ex: <" + EX + "> CONSTRUCT { ?g a ex:Thing } WHERE { ?g a ex:Gripper }";
 
     @BeforeAll
@@ -47,7 +52,7 @@ class QueryEndpointTest {
     }
 
     @Test
-    void selectDefaultsToSparqlJsonAndIncludesInferences() throws Exception {
+    void selectDefaultsToSparqlJson() throws Exception {
         HttpResponse<String> r = f.query(DEVICES, null);
         assertEquals(200, r.statusCode());
         assertTrue(r.headers().firstValue("Content-Type").orElse("").startsWith("application/sparql-results+json"));
@@ -80,10 +85,15 @@ class QueryEndpointTest {
     }
 
     @Test
-    void inferFalseHidesInferredStatements() throws Exception {
+    void nothingIsInferredWithOrWithoutInferFalse() throws Exception {
+        String direct = "PREFIX ex: <" + EX + "> SELECT ?g WHERE { ?g a ex:Device }";
+        for (String infer : List.of("", "&infer=true", "&infer=false")) {
+            HttpResponse<String> r = f.get("/repositories/kb?query=" + ServerFixture.enc(direct) + infer, null);
+            assertEquals(200, r.statusCode());
+            assertEquals(List.of(), column(r, TupleQueryResultFormat.JSON, "g"), "no ex:Device is asserted" + infer);
+        }
         HttpResponse<String> r = f.get("/repositories/kb?infer=false&query=" + ServerFixture.enc(DEVICES), null);
-        assertEquals(200, r.statusCode());
-        assertEquals(List.of(), column(r, TupleQueryResultFormat.JSON, "g"));
+        assertEquals(List.of(EX + "g1", EX + "g2"), column(r, TupleQueryResultFormat.JSON, "g"));
     }
 
     @Test
@@ -100,7 +110,7 @@ class QueryEndpointTest {
 
     @Test
     void askInJsonXmlAndText() throws Exception {
-        String ask = "PREFIX ex: <" + EX + "> ASK { ex:g1 a ex:Device }";
+        String ask = "PREFIX ex: <" + EX + "> ASK { ex:g1 a ex:Gripper }";
         HttpResponse<String> json = f.query(ask, null);
         assertTrue(json.headers().firstValue("Content-Type").orElse("").startsWith("application/sparql-results+json"));
         assertTrue(json.body().replace(" ", "").contains("\"boolean\":true"), json.body());

@@ -101,6 +101,11 @@ final class ServerFixture implements AutoCloseable {
         return post("/repositories/kb/statements", contentType, body, "application/json");
     }
 
+    /** Upload with query parameters, e.g. {@code context=<urn:g>} (encoded). */
+    HttpResponse<String> upload(String contentType, String body, String params) throws IOException, InterruptedException {
+        return post("/repositories/kb/statements?" + params, contentType, body, "application/json");
+    }
+
     long size() throws IOException, InterruptedException {
         HttpResponse<String> r = get("/repositories/kb/size", null);
         if (r.statusCode() != 200) throw new AssertionError("size: " + r.statusCode() + " " + r.body());

@@ -127,8 +127,8 @@ class StatementsEndpointTest {
                 "update=" + enc("PREFIX ex: <" + EX + "> DELETE WHERE { ex:g3 ex:fingers ?n }"), null);
         assertEquals(204, form.statusCode(), form.body());
         assertEquals(before + 1, f.size());
-        // inference sees the new individual
-        assertEquals("true", f.query("PREFIX ex: <" + EX + "> ASK { ex:g3 a ex:Device }", "text/plain").body().trim());
+        assertEquals("true", f.query("PREFIX ex: <" + EX + "> ASK { ex:g3 a ex:Gripper }", "text/plain").body().trim());
+        assertEquals("false", f.query("PREFIX ex: <" + EX + "> ASK { ex:g3 ex:fingers ?n }", "text/plain").body().trim());
         assertEquals(400, f.post("/repositories/kb/statements", "application/x-www-form-urlencoded", "foo=bar", null).statusCode());
     }
 
@@ -168,20 +168,19 @@ class StatementsEndpointTest {
                 """);
         Model bySubject = statements("subj=" + enc("<urn:s1>") + "&infer=false", "application/n-triples");
         assertEquals(2, bySubject.size());
-        // with inference (default) also <urn:s1> a rdfs:Resource
-        assertEquals(3, statements("subj=" + enc("<urn:s1>"), "application/n-triples").size());
+        // nothing is inferred: no <urn:s1> a rdfs:Resource, with or without infer=false
+        assertEquals(2, statements("subj=" + enc("<urn:s1>"), "application/n-triples").size());
         Model byObject = statements("obj=" + enc("\"x\""), null);
         assertEquals(2, byObject.size());
         Model typed = statements("obj=" + enc("\"y\"^^<urn:dt>"), null);
         assertEquals(1, typed.size());
         Model byPred = statements("pred=" + enc("<urn:q>") + "&obj=" + enc("<urn:s1>"), "application/ld+json");
         assertEquals(1, byPred.size());
-        // inferred statements are included by default, not with infer=false
+        // asserted statements only: ex:g2 is a Gripper, not (inferred) a Device
         var vf = SimpleValueFactory.getInstance();
-        Model inferred = statements("subj=" + enc("<" + EX + "g2>"), null);
-        assertTrue(inferred.contains(vf.createIRI(EX + "g2"), null, vf.createIRI(EX + "Device")));
-        Model explicit = statements("subj=" + enc("<" + EX + "g2>") + "&infer=false", null);
-        assertEquals(1, explicit.size());
+        Model g2 = statements("subj=" + enc("<" + EX + "g2>"), null);
+        assertEquals(1, g2.size());
+        assertTrue(g2.contains(vf.createIRI(EX + "g2"), null, vf.createIRI(EX + "Gripper")));
         assertEquals(400, f.get("/repositories/kb/statements?subj=notAnIri", null).statusCode());
     }
 

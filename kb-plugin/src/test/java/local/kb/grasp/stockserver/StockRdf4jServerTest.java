@@ -122,8 +122,10 @@ class StockRdf4jServerTest {
 			long t0 = System.nanoTime();
 			server.createRepository("kb", Files.readString(config));
 			server.upload(DATA);
-			// native store + RDFS inferencer: g1, g2 inferred to be Devices
-			assertEquals(2, server.select("SELECT ?d { ?d a <urn:ex:Device> }").size());
+			// the LMDB store, asserted statements only: g1, g2 are Grippers, and nothing infers them Devices
+			assertEquals(2, server.select("SELECT ?d { ?d a <urn:ex:Gripper> }").size());
+			assertEquals(0, server.select("SELECT ?d { ?d a <urn:ex:Device> }").size());
+			assertEquals(2, server.select("SELECT ?d { ?d a/<http://www.w3.org/2000/01/rdf-schema#subClassOf>* <urn:ex:Device> }").size());
 			System.out.println("[stock-rdf4j] deploy/kb-repository.ttl: started in " + server.startupMillis()
 					+ " ms, create+upload+query " + (System.nanoTime() - t0) / 1_000_000 + " ms");
 			t0 = System.nanoTime();

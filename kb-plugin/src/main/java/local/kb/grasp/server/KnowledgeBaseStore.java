@@ -1,0 +1,71 @@
+package local.kb.grasp.server;
+
+import org.eclipse.rdf4j.model.IRI;
+import org.eclipse.rdf4j.model.Resource;
+import org.eclipse.rdf4j.repository.Repository;
+import org.eclipse.rdf4j.repository.RepositoryConnection;
+import org.eclipse.rdf4j.repository.sail.SailRepository;
+import org.eclipse.rdf4j.sail.lmdb.LmdbStore;
+import org.eclipse.rdf4j.sail.lmdb.config.LmdbStoreConfig;
+
+import java.nio.file.Path;
+import java.util.List;
+import java.util.logging.Logger;
+
+/**
+ * The store behind repository {@code kb}: RDF4J's LMDB store, asserted statements only.
+ * <ul>
+ * <li><b>LMDB</b>, not the NativeStore: LMDB commits are atomic and survive a {@code kill -9} at any
+ * moment (the NativeStore cannot reopen after a kill during a commit, RDF4J GH-5843); every commit is
+ * synced to disk before the request is answered.</li>
+ * <li><b>No inference</b> (like GraphDB's "empty" ruleset): no query of the product needs it (the Jena
+ * portability test runs them all without any), and the RDFS inferencer re-inferred the whole store on
+ * every removal (a part delete took 20-50 s) and turned explicit statements into inferred-only ones.
+ * A query that wants the class hierarchy says {@code rdf:type/rdfs:subClassOf*}.</li>
+ * <li>Indexes {@code spoc, posc, ospc, cspo}: {@code ospc} answers "what points at this node" (a part
+ * delete asks it for every node of the part's shape) without a scan of the whole store, so deletes
+ * stay flat in the store's size; {@code cspo} serves named graphs (uploads go through one).</li>
+ * </ul>
+ */
+public final class KnowledgeBaseStore {
+    private static final Logger LOG = Logger.getLogger(KnowledgeBaseStore.class.getName());
+    static final String TRIPLE_INDEXES = "spoc,posc,ospc,cspo";
+    /** The Part library uploads into {@code <urn:upload:uuid>} and moves the file out after its checks. */
+    static final String UPLOAD_GRAPH_PREFIX = "urn:upload:";
+
+    private KnowledgeBaseStore() {
+    }
+
+    /** Opens (or creates) the store in {@code directory}. */
+    public static SailRepository open(Path directory) {
+        LmdbStoreConfig config = new LmdbStoreConfig(TRIPLE_INDEXES);
+        config.setForceSync(true);
+        SailRepository repository = new SailRepository(new LmdbStore(directory.toFile(), config));
+        repository.init();
+        return repository;
+    }
+
+    /**
+     * Drops the temporary upload graphs a stopped server left behind (an upload interrupted between
+     * its steps, by a crash or a closed browser): they hold no accepted data, and nothing else names
+     * them. Run at start-up, before any request.
+     *
+     * @return how many graphs were dropped
+     */
+    static int dropTemporaryUploadGraphs(Repository repository) {
+        try (RepositoryConnection conn = repository.getConnection()) {
+            List<Resource> stale;
+            try (var contexts = conn.getContextIDs()) {
+                stale = contexts.stream()
+                        .filter(c -> c instanceof IRI && c.stringValue().startsWith(UPLOAD_GRAPH_PREFIX))
+                        .toList();
+            }
+            if (stale.isEmpty()) return 0;
+            conn.begin();
+            conn.clear(stale.toArray(Resource[]::new));
+            conn.commit();
+            LOG.info("dropped " + stale.size() + " temporary upload graph(s) left by an interrupted upload");
+            return stale.size();
+        }
+    }
+}
