@@ -17,45 +17,57 @@ PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
 PREFIX grasp: <http://kb.local/rest/kb/bd-thesis-dev.owl#>
 PREFIX smerobotics: <http://kb.local/rest/kb/smerobotics.owl#>
 
+# The BINDs stay in the groups of the patterns they read (a BIND in a nested group of its own is
+# evaluated on its own, over every condition in the store, before the join).
 DELETE { ?condition ?property ?value }
 WHERE {
   {
-    VALUES ?conditionClass {
-      grasp:TwoParallelPlanarFacesOutwards grasp:TwoParallelPlanarFacesInwards
-      grasp:CylindricalFaceOutwards grasp:CylindricalFaceInwards grasp:PlanarFaceOutwards
+    # a sub-select, so that the conditions to remove are found first and only theirs are read
+    SELECT DISTINCT ?condition
+    WHERE {
+      {
+        VALUES ?conditionClass {
+          grasp:TwoParallelPlanarFacesOutwards grasp:TwoParallelPlanarFacesInwards
+          grasp:CylindricalFaceOutwards grasp:CylindricalFaceInwards grasp:PlanarFaceOutwards
+        }
+        ?condition a ?conditionClass ;
+          cad:contains ?face .
+        FILTER NOT EXISTS { ?shell cad:contains ?face }
+      }
+      UNION
+      {
+        #@restrict ?object
+        ?object smerobotics:shape ?compound .
+        ?compound cad:contains ?solid .
+        ?solid cad:boundedBy ?shell .
+        ?shell cad:contains ?face .
+        ?condition cad:contains ?face ;
+          a ?conditionClass .
+        FILTER (?conditionClass IN (grasp:CylindricalFaceOutwards, grasp:CylindricalFaceInwards, grasp:PlanarFaceOutwards))
+        BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")),
+            STRAFTER(STR(?conditionClass), "#"),
+            "_", IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")))) AS ?minted)
+        FILTER (?condition != ?minted)
+      }
+      UNION
+      {
+        #@restrict ?object
+        ?object smerobotics:shape ?compound .
+        ?compound cad:contains ?solid .
+        ?solid cad:boundedBy ?shell .
+        ?shell cad:contains ?face .
+        ?condition cad:contains ?face ;
+          a ?conditionClass ;
+          cad:contains ?other .
+        FILTER (?conditionClass IN (grasp:TwoParallelPlanarFacesOutwards, grasp:TwoParallelPlanarFacesInwards))
+        FILTER (STR(?face) < STR(?other))
+        BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")),
+            STRAFTER(STR(?conditionClass), "#"),
+            "_", IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")),
+            "-", IF(CONTAINS(STR(?other), "#"), STRAFTER(STR(?other), "#"), REPLACE(STR(?other), "^.*/", "")))) AS ?minted)
+        FILTER (?condition != ?minted)
+      }
     }
-    ?condition a ?conditionClass ;
-      cad:contains ?face .
-    FILTER NOT EXISTS { ?shell cad:contains ?face }
-  }
-  UNION
-  {
-    #@restrict ?object
-    ?object smerobotics:shape ?compound .
-    ?compound cad:contains ?solid .
-    ?solid cad:boundedBy ?shell .
-    ?shell cad:contains ?face .
-    {
-      VALUES ?conditionClass { grasp:CylindricalFaceOutwards grasp:CylindricalFaceInwards grasp:PlanarFaceOutwards }
-      ?condition cad:contains ?face ;
-        a ?conditionClass .
-      BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")),
-          STRAFTER(STR(?conditionClass), "#"),
-          "_", IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")))) AS ?minted)
-    }
-    UNION
-    {
-      VALUES ?conditionClass { grasp:TwoParallelPlanarFacesOutwards grasp:TwoParallelPlanarFacesInwards }
-      ?condition cad:contains ?face ;
-        a ?conditionClass ;
-        cad:contains ?other .
-      FILTER (STR(?face) < STR(?other))
-      BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")),
-          STRAFTER(STR(?conditionClass), "#"),
-          "_", IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")),
-          "-", IF(CONTAINS(STR(?other), "#"), STRAFTER(STR(?other), "#"), REPLACE(STR(?other), "^.*/", "")))) AS ?minted)
-    }
-    FILTER (?condition != ?minted)
   }
   ?condition ?property ?value .
 }

@@ -1,0 +1,186 @@
+package local.kb.grasp.server;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.StringReader;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+import org.eclipse.rdf4j.model.Model;
+import org.eclipse.rdf4j.model.Statement;
+import org.eclipse.rdf4j.rio.RDFFormat;
+import org.eclipse.rdf4j.rio.Rio;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+
+import local.kb.grasp.parts.Solids;
+import local.kb.grasp.sparql.SparqlFiles;
+
+/**
+ * What a client uploads stays asserted, term for term, until it is deleted; a delete leaves nothing
+ * of the part behind (issue "What is stored stays stored"). Over HTTP against the real server on the
+ * project's ontologies; expectations from the uploaded files themselves (parsed independently with Rio).
+ */
+class StoredStatementsTest {
+    private static final String GRASP = "http://kb.local/rest/kb/bd-thesis-dev.owl#";
+    private static final String CAD = "http://kb.local/rest/kb/cad/";
+    private static final SparqlFiles FILES = SparqlFiles.ofProject();
+    private static final Path ONTOLOGIES = FILES.root().resolveSibling("ontologies");
+    private ServerFixture f;
+
+    @BeforeEach
+    void start() throws IOException {
+        f = new ServerFixture(c -> c.withOntologiesDir(ONTOLOGIES));
+    }
+
+    @AfterEach
+    void stop() throws IOException {
+        f.close();
+    }
+
+    @Test
+    void fourCopiesOfOnePartStayAssertedExactlyAndDeleteAlone() throws Exception {
+        String ring = Files.readString(ONTOLOGIES.resolve("parts").resolve("bearing-ring.ttl"));
+        Map<String, Set<Statement>> copies = new LinkedHashMap<>();
+        for (int i = 1; i <= 4; i++) {
+            String prefix = "http://example.org/copies/f" + i;
+            String turtle = ring.replace("@prefix : <" + CAD + "bearing-ring.owl#> .", "@prefix : <" + prefix + "#> .")
+                    .replace("<" + CAD + "bearing-ring.owl>", "<" + prefix + ">")
+                    .replace("grasp:BearingRing a smerobotics:Part", "<" + prefix + "#BearingRing> a smerobotics:Part");
+            assertEquals(204, f.upload("text/turtle", turtle).statusCode());
+            copies.put(prefix, new HashSet<>(Rio.parse(new StringReader(turtle), "", RDFFormat.TURTLE)));
+            for (String uploaded : copies.keySet()) {
+                assertEquals(copies.get(uploaded), statementsOf(uploaded), uploaded + " after uploading copy " + i);
+            }
+        }
+        // an unrelated delete (of another part's label) strips nothing of the copies
+        assertEquals(204, f.update("DELETE DATA { <" + GRASP + "CubeBlock> <http://www.w3.org/2000/01/rdf-schema#label> \"Cube block\" }").statusCode());
+        assertEquals("false", f.query("ASK { <" + GRASP + "CubeBlock> <http://www.w3.org/2000/01/rdf-schema#label> ?l }", "text/plain").body().trim());
+        for (String uploaded : copies.keySet()) {
+            assertEquals(copies.get(uploaded), statementsOf(uploaded), uploaded + " after an unrelated DELETE DATA");
+        }
+
+        // annotate every copy, flag a face of each, then delete them one after the other
+        for (String prefix : copies.keySet()) {
+            annotate(prefix + "#BearingRing");
+            assertEquals(204, f.update(SparqlFiles.fillValues(FILES.read("annotation/no-grasp.ru"), "(?face ?noGrasp)",
+                    List.of("(<" + prefix + "#Face3> true)"))).statusCode());
+        }
+        long conditionsPerCopy = conditions(copies.keySet().iterator().next());
+        assertEquals(5, conditionsPerCopy, "two cylinders, two annuli, one pair (docs/demo-parts.md)");
+        List<String> remaining = new java.util.ArrayList<>(copies.keySet());
+        while (!remaining.isEmpty()) {
+            String gone = remaining.remove(0);
+            delete(gone + "#BearingRing");
+            assertEquals(0, mentioning(gone), "nothing of " + gone + " remains");
+            for (String other : remaining) {
+                Set<Statement> now = statementsOf(other);
+                assertTrue(now.containsAll(copies.get(other)), other + " keeps every uploaded statement");
+                assertEquals(conditionsPerCopy, conditions(other), other + " keeps its conditions");
+            }
+        }
+    }
+
+    @Test
+    void deletingEachDemoPartLeavesNothingOfItAndTakesNothingElse() throws Exception {
+        Map<String, String> parts = Map.of("CubeBlock", "cube-block", "CylinderBasic", "cylinder-basic", "GraspDevObj", "grasp-dev-obj",
+                "BearingRing", "bearing-ring", "SlottedBlock", "slotted-block", "FlangedShaft", "flanged-shaft");
+        for (String name : parts.keySet()) {
+            annotate(GRASP + name);
+        }
+        assertEquals(204, f.update(SparqlFiles.fillValues(FILES.read("annotation/no-grasp.ru"), "(?face ?noGrasp)",
+                List.of("(<" + CAD + "cube-block.owl#Face1> true)"))).statusCode());
+        for (Map.Entry<String, String> part : parts.entrySet()) {
+            String prefix = CAD + part.getValue() + ".owl";
+            long size = f.size();
+            assertEquals(size, count("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }"), "size = COUNT(*)");
+            long owned = mentioningEither(prefix, GRASP + part.getKey());
+            delete(GRASP + part.getKey());
+            assertEquals(0, mentioning(prefix), part.getKey() + ": nothing in its namespace remains");
+            assertEquals(0, mentioningObject(GRASP + part.getKey()), part.getKey() + ": nothing names it");
+            assertEquals(size - owned, count("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }"), part.getKey() + ": exactly its own statements went (COUNT)");
+            assertEquals(size - owned, f.size(), part.getKey() + ": exactly its own statements went (size)");
+        }
+    }
+
+    @Test
+    void aPartOfFourHundredFacesDeletesCompletely() throws Exception {
+        String name = "RegularPrism400";
+        assertEquals(204, f.upload("text/turtle", Solids.regularPrismTurtle(name, 400, 200, 50)).statusCode());
+        long before = f.size();
+        annotate(GRASP + name);
+        assertTrue(f.size() > before);
+        delete(GRASP + name);
+        assertEquals(0, mentioning(CAD + "regular-prism400.owl"));
+        assertEquals(0, mentioningObject(GRASP + name));
+    }
+
+    private void annotate(String object) throws Exception {
+        for (String file : FILES.annotationUpdates()) {
+            assertEquals(204, f.update(SparqlFiles.restrict(FILES.read(file), "object", List.of(object))).statusCode());
+        }
+    }
+
+    private void delete(String object) throws Exception {
+        assertEquals(204, f.update(SparqlFiles.fillValues(FILES.read("parts/delete.ru"), "?object", List.of("<" + object + ">"))).statusCode());
+    }
+
+    /** The asserted statements whose subject is the copy's document or in its namespace ({@code prefix#}). */
+    private Set<Statement> statementsOf(String prefix) throws Exception {
+        return construct("CONSTRUCT { ?s ?p ?o } WHERE { ?s ?p ?o FILTER (STR(?s) = \"" + prefix + "\" || STRSTARTS(STR(?s), \"" + prefix + "#\")) }");
+    }
+
+    private Set<Statement> construct(String q) throws Exception {
+        var r = f.get("/repositories/kb?infer=false&query=" + ServerFixture.enc(q), "application/n-triples");
+        assertEquals(200, r.statusCode(), r.body());
+        Model m = Rio.parse(new StringReader(r.body()), "", RDFFormat.NTRIPLES);
+        return new HashSet<>(m);
+    }
+
+    private long conditions(String prefix) throws Exception {
+        String q = "PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#> PREFIX grasp: <" + GRASP + "> SELECT (COUNT(DISTINCT ?c) AS ?n) "
+                + "WHERE { ?c a ?k . ?k rdfs:subClassOf grasp:GeometricCondition FILTER STRSTARTS(STR(?c), \"" + prefix + "#\") }";
+        return count(q);
+    }
+
+    /**
+     * Statements with an IRI starting with {@code prefix} as subject, predicate or object (RDF4J's default
+     * dataset is every graph), plus named graphs whose IRI starts with it.
+     */
+    private long mentioning(String prefix) throws Exception {
+        String q = "SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o "
+                + "FILTER (STRSTARTS(STR(?s), \"" + prefix + "\") || STRSTARTS(STR(?p), \"" + prefix + "\") "
+                + "|| (isIRI(?o) && STRSTARTS(STR(?o), \"" + prefix + "\"))) }";
+        String graphs = "SELECT (COUNT(DISTINCT ?g) AS ?n) WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), \"" + prefix + "\") }";
+        return count(q) + count(graphs);
+    }
+
+    /** Statements that mention an IRI starting with {@code prefix} or name {@code iri}, each counted once. */
+    private long mentioningEither(String prefix, String iri) throws Exception {
+        // two CONSTRUCTs joined here: one FILTER with both disjunctions counts some rows twice on RDF4J 5.2.0
+        Set<Statement> all = new HashSet<>(construct("CONSTRUCT { ?s ?p ?o } WHERE { ?s ?p ?o FILTER (STRSTARTS(STR(?s), \"" + prefix
+                + "\") || (isIRI(?o) && STRSTARTS(STR(?o), \"" + prefix + "\"))) }"));
+        all.addAll(construct("CONSTRUCT { <" + iri + "> ?p ?o } WHERE { <" + iri + "> ?p ?o }"));
+        all.addAll(construct("CONSTRUCT { ?s ?p <" + iri + "> } WHERE { ?s ?p <" + iri + "> }"));
+        return all.size();
+    }
+
+    /** Statements with {@code iri} as subject or object. */
+    private long mentioningObject(String iri) throws Exception {
+        return count("SELECT (COUNT(*) AS ?n) WHERE { { <" + iri + "> ?p ?o } UNION { ?s ?p <" + iri + "> } }");
+    }
+
+    private long count(String q) throws Exception {
+        var r = f.get("/repositories/kb?infer=false&query=" + ServerFixture.enc(q), "text/csv");
+        assertEquals(200, r.statusCode(), r.body());
+        return Long.parseLong(r.body().lines().skip(1).findFirst().orElseThrow().trim());
+    }
+}
