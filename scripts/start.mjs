@@ -1,53 +1,13 @@
 // npm start: build what is missing or stale, then run the embedded knowledge base server.
 //   java -jar kb-plugin/target/kb-server.jar, with the environment passed through
 //   (PORT, HOST, DATA_DIR, ONTOLOGIES_DIR, STATIC_DIR, QUERY_TIMEOUT_SECONDS, MAX_BODY_BYTES, CORS_ORIGINS).
-import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
-import { join, dirname } from 'node:path';
-import { fileURLToPath } from 'node:url';
-
-const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const jar = join(root, 'kb-plugin', 'target', 'kb-server.jar');
-const isWindows = process.platform === 'win32';
-
-/** Newest modification time (ms) of a file or of any file below a folder (skipping build output). */
-function newest(path) {
-  if (!existsSync(path)) return 0;
-  const st = statSync(path);
-  if (!st.isDirectory()) return st.mtimeMs;
-  let max = 0;
-  for (const entry of readdirSync(path)) {
-    if (entry === 'node_modules' || entry === 'target' || entry === 'dist' || entry === '.angular') continue;
-    max = Math.max(max, newest(join(path, entry)));
-  }
-  return max;
-}
-
-function run(cmd, args, options = {}) {
-  const r = spawnSync(cmd, args, { cwd: root, stdio: 'inherit', shell: isWindows, ...options });
-  if (r.error) {
-    console.error(`Cannot run ${cmd}: ${r.error.message}`);
-    process.exit(1);
-  }
-  if (r.status !== 0) {
-    console.error(`${cmd} ${args.join(' ')} failed (exit code ${r.status}).`);
-    process.exit(r.status ?? 1);
-  }
-}
+import { spawn } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { root, jar, newest, run, ensureServerJar } from './server-jar.mjs';
 
 // 1. The knowledge base server jar.
-const jarTime = existsSync(jar) ? statSync(jar).mtimeMs : 0;
-const sourcesTime = Math.max(
-  newest(join(root, 'kb-plugin', 'src')),
-  newest(join(root, 'kb-plugin', 'pom.xml')),
-  newest(join(root, 'pom.xml')),
-);
-if (jarTime === 0 || jarTime < sourcesTime) {
-  console.log(jarTime === 0
-    ? 'Building the knowledge base server (first run)…'
-    : 'Building the knowledge base server (sources changed)…');
-  run('mvn', ['-q', '-B', '-DskipTests', 'package']);
-}
+ensureServerJar();
 
 // 2. ---- FRONTEND BUILD HOOK ----
 // When frontend/package.json exists and has a "build" script, build the GUI if its output

@@ -4,6 +4,11 @@ import org.eclipse.rdf4j.query.resultio.BooleanQueryResultFormat;
 import org.eclipse.rdf4j.query.resultio.TupleQueryResultFormat;
 import org.eclipse.rdf4j.rio.RDFFormat;
 import org.eclipse.rdf4j.rio.RDFParserRegistry;
+import org.eclipse.rdf4j.rio.RDFWriter;
+import org.eclipse.rdf4j.rio.Rio;
+import org.eclipse.rdf4j.rio.turtle.TurtleWriterSettings;
+
+import java.io.OutputStream;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -37,6 +42,17 @@ final class Formats {
     private static <F extends org.eclipse.rdf4j.common.lang.FileFormat> ContentNegotiation.Offer<F> offer(F f) {
         List<String> mimes = new ArrayList<>(f.getMIMETypes());
         return new ContentNegotiation.Offer<>(mimes, f);
+    }
+
+    /**
+     * A writer that writes every term as stored: Rio's Turtle and TriG writers abbreviate numbers by
+     * default, which rewrites lexical forms ({@code "0.0"^^xsd:double} becomes {@code 0.0E0}), so a
+     * client's isomorphism check, or a restored backup, would not give back what was uploaded.
+     */
+    static RDFWriter writer(RDFFormat format, OutputStream out) {
+        RDFWriter writer = Rio.createWriter(format, out);
+        writer.getWriterConfig().set(TurtleWriterSettings.ABBREVIATE_NUMBERS, false);
+        return writer;
     }
 
     /** Content-Type header value for a format (with charset where the format is text). */

@@ -6,7 +6,6 @@ import org.eclipse.rdf4j.model.impl.SimpleValueFactory;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
-import org.eclipse.rdf4j.rio.Rio;
 
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
@@ -63,7 +62,7 @@ final class GraphStoreHandler {
             DeferredOutput out = new DeferredOutput(ex, Formats.contentType(offer.value(), offer.contentType()),
                     QueryHandler.BUFFER_BYTES);
             QueryHandler.run(out, config.queryTimeoutSeconds(), System.nanoTime(),
-                    () -> conn.exportStatements(null, null, null, infer, Rio.createWriter(offer.value(), out), graph));
+                    () -> conn.exportStatements(null, null, null, infer, Formats.writer(offer.value(), out), graph));
         }
     }
 

@@ -14,7 +14,6 @@ import org.eclipse.rdf4j.query.resultio.QueryResultIO;
 import org.eclipse.rdf4j.query.resultio.TupleQueryResultFormat;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
-import org.eclipse.rdf4j.rio.Rio;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
@@ -76,7 +75,7 @@ final class QueryHandler {
             } else if (parsed instanceof ParsedGraphQuery) {
                 var offer = ContentNegotiation.chooseOr406(accept, Formats.RDF);
                 DeferredOutput out = new DeferredOutput(ex, Formats.contentType(offer.value(), offer.contentType()), BUFFER_BYTES);
-                run(out, timeout, start, () -> ((GraphQuery) q).evaluate(Rio.createWriter(offer.value(), out)));
+                run(out, timeout, start, () -> ((GraphQuery) q).evaluate(Formats.writer(offer.value(), out)));
             } else {
                 var offer = ContentNegotiation.chooseOr406(accept, Formats.TUPLE);
                 TupleQueryResultFormat f = offer.value();

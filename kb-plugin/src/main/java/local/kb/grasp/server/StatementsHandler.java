@@ -9,7 +9,6 @@ import org.eclipse.rdf4j.query.Update;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
-import org.eclipse.rdf4j.rio.Rio;
 
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
@@ -47,7 +46,7 @@ final class StatementsHandler {
                 QueryHandler.BUFFER_BYTES);
         try (RepositoryConnection conn = repository.getConnection()) {
             QueryHandler.run(out, config.queryTimeoutSeconds(), System.nanoTime(),
-                    () -> conn.exportStatements(subj, pred, obj, infer, Rio.createWriter(offer.value(), out), contexts));
+                    () -> conn.exportStatements(subj, pred, obj, infer, Formats.writer(offer.value(), out), contexts));
         }
     }
 
