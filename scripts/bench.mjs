@@ -9,6 +9,7 @@ import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join, dirname, delimiter } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { benchStore } from './bench-store.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const plugin = join(root, 'kb-plugin');
@@ -25,13 +26,25 @@ const classpath = [join(plugin, 'target', 'test-classes'), join(plugin, 'target'
 const main = 'local.kb.grasp.bench.AnnotationBenchmark';
 // 1. everything in a fresh JVM ("cold" = nothing compiled yet); 2. a second fresh JVM that first
 // runs the server's start-up warm-up, then annotates: what an operator meets after `npm start`
-// (`npm run bench -- --http-only` runs step 3 alone)
-if (!process.argv.includes('--http-only')) {
+// (`npm run bench -- --http-only` runs step 3 alone, `-- --store` step 4 alone)
+const only = ['--http-only', '--store'].find((flag) => process.argv.includes(flag));
+if (!only) {
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main], root);
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main, '--after-warm-up'], root);
 }
 // 3. the same over HTTP, against the real server
-await overHttp();
+if (!only || only === '--http-only') await overHttp();
+// 4. the store's write paths (noGrasp, delete, the GUI's upload) at two store sizes
+if (!only || only === '--store') {
+  const work = mkdtempSync(join(tmpdir(), 'kb-bench-prism-'));
+  const prismFile = join(work, 'prism3000.ttl');
+  run('java', ['-cp', classpath, main, '--write-prism', prismFile], root);
+  try {
+    await benchStore({ root, prismFile });
+  } finally {
+    rmSync(work, { recursive: true, force: true });
+  }
+}
 
 async function overHttp() {
   const work = mkdtempSync(join(tmpdir(), 'kb-bench-http-'));

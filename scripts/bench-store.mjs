@@ -1,0 +1,157 @@
+// The store's write paths over HTTP against kb-server.jar (docs/benchmarks.md, "Store operations"),
+// with the requests the GUI sends: clearing a noGrasp flag and deleting a part, in a store of the
+// 6 demo parts and again with 50 parts (and 20 concurrent readers), so that the ratio shows whether
+// they stay flat in the store's size; and the GUI's upload of the 3,000-face prism (upload into a
+// temporary graph, check, accept) against a plain upload of the same file in the same run.
+// Run: npm run bench -- --store   (prints its figures; asserts nothing)
+import { spawn } from 'node:child_process';
+import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+const GRASP = 'http://kb.local/rest/kb/bd-thesis-dev.owl#';
+const CAD = 'http://kb.local/rest/kb/cad/';
+const DEMO = { 'bearing-ring': 'BearingRing', 'cube-block': 'CubeBlock', 'cylinder-basic': 'CylinderBasic',
+  'grasp-dev-obj': 'GraspDevObj', 'slotted-block': 'SlottedBlock', 'flanged-shaft': 'FlangedShaft' };
+const RUNS = 5;
+
+/** @param {{ root: string, prismFile: string }} options */
+export async function benchStore({ root, prismFile }) {
+  const sparql = (f) => readFileSync(join(root, 'sparql', f), 'utf8');
+  const annotationFiles = readdirSync(join(root, 'sparql', 'annotation')).filter((f) => /^\d\d-.*\.ru$/.test(f)).sort();
+  const work = mkdtempSync(join(tmpdir(), 'kb-bench-store-'));
+  const port = await freePort();
+  const child = spawn('java', ['-jar', join(root, 'kb-plugin', 'target', 'kb-server.jar')], {
+    cwd: root,
+    env: { ...process.env, WARM_UP: 'off', PORT: String(port), HOST: '127.0.0.1', DATA_DIR: join(work, 'data') },
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  let log = '';
+  child.stdout.on('data', (d) => (log += d));
+  child.stderr.on('data', (d) => (log += d));
+  const kb = `http://127.0.0.1:${port}/repositories/kb`;
+  const update = (text) => post(`${kb}/statements?infer=false`, 'application/sparql-update', text);
+  const query = (text) => post(kb, 'application/sparql-query', text, 'text/csv');
+  const annotate = async (object) => {
+    for (const f of annotationFiles) {
+      await update(sparql(`annotation/${f}`).replace(/^([ \t]*)#@restrict \?object[ \t]*$/gm, (_m, i) => `${i}VALUES ?object { <${object}> }`));
+    }
+  };
+  const noGrasp = (face, flag) => update(sparql('annotation/no-grasp.ru').split('VALUES (?face ?noGrasp) { }')
+    .join(`VALUES (?face ?noGrasp) { (<${face}> ${flag}) }`));
+  const deletePart = (object) => update(sparql('parts/delete.ru').split('VALUES ?object { }').join(`VALUES ?object { <${object}> }`));
+  let copies = 0;
+  /** Uploads a renamed copy of a demo part file (its own namespace and object) and annotates it. */
+  const addCopy = async (stem) => {
+    const n = ++copies;
+    const ns = `http://example.org/bench/${stem}-${n}`;
+    const turtle = readFileSync(join(root, 'ontologies', 'parts', `${stem}.ttl`), 'utf8')
+      .replace(`@prefix : <${CAD}${stem}.owl#> .`, `@prefix : <${ns}#> .`)
+      .replace(`<${CAD}${stem}.owl>`, `<${ns}>`)
+      .replace(`grasp:${DEMO[stem]} a smerobotics:Part`, `<${ns}#${DEMO[stem]}> a smerobotics:Part`);
+    await post(`${kb}/statements`, 'text/turtle', turtle);
+    await annotate(`${ns}#${DEMO[stem]}`);
+    return { object: `${ns}#${DEMO[stem]}`, face: `${ns}#Face1` };
+  };
+  /** Median seconds of RUNS runs of: set up (not timed), then the measured request. */
+  const median = async (setUp, measured) => {
+    const times = [];
+    for (let i = 0; i < RUNS; i++) {
+      const arg = await setUp();
+      times.push(await timed(() => measured(arg)));
+    }
+    times.sort((a, b) => a - b);
+    return times[Math.floor(times.length / 2)];
+  };
+  const measure = async () => ({
+    clearNoGrasp: await median(async () => {
+      await noGrasp(`${CAD}cube-block.owl#Face1`, true);
+    }, () => noGrasp(`${CAD}cube-block.owl#Face1`, false)),
+    deletePart: await median(() => addCopy('bearing-ring'), (part) => deletePart(part.object)),
+  });
+  const size = async () => Number((await (await fetch(`${kb}/size`)).text()).trim());
+  const parts = async () => (await query(sparql('parts/list.rq'))).trim().split(/\r?\n/).length - 1;
+
+  try {
+    const deadline = Date.now() + 120_000;
+    for (;;) {
+      if (child.exitCode !== null) throw new Error(`the server exited (${child.exitCode}):\n${log}`);
+      try {
+        if ((await fetch(`${kb}/size`)).ok) break;
+      } catch { /* not up yet */ }
+      if (Date.now() > deadline) throw new Error(`the server did not start:\n${log}`);
+      await new Promise((r) => setTimeout(r, 200));
+    }
+    for (const name of Object.values(DEMO)) await annotate(GRASP + name);
+    const small = await measure();
+    const smallInfo = `${await parts()} parts, ${await size()} statements`;
+
+    const stems = Object.keys(DEMO);
+    while ((await parts()) < 50) await addCopy(stems[copies % stems.length]);
+    const big = await measure();
+    const bigInfo = `${await parts()} parts, ${await size()} statements`;
+
+    // 20 readers asking what the GUI asks (the part list, a part's conditions) while the writes run
+    let reading = true;
+    let reads = 0;
+    const readers = Array.from({ length: 20 }, async (_x, i) => {
+      while (reading) {
+        await query(i % 2 ? sparql('parts/list.rq') : `${sparql('annotation/conditions.rq')}\nVALUES ?object { <${GRASP}GraspDevObj> }`);
+        reads++;
+      }
+    });
+    const loaded = await measure();
+    reading = false;
+    await Promise.all(readers);
+
+    // the GUI's upload (frontend/src/app/parts/parts.service.ts) against a plain upload of the same file
+    const prism = readFileSync(prismFile, 'utf8');
+    const renamed = (k) => prism.replaceAll('regular-prism3000.owl', `regular-prism3000-${k}.owl`)
+      .replace(`grasp:RegularPrism3000 a`, `<http://example.org/bench/prism-${k}#RegularPrism3000> a`);
+    const plain = await timed(() => post(`${kb}/statements`, 'text/turtle', renamed('plain')));
+    const graph = `urn:upload:bench-${Date.now()}`;
+    const steps = {};
+    steps.upload = await timed(() => post(`${kb}/statements?context=${encodeURIComponent(`<${graph}>`)}`, 'text/turtle', renamed('gui')));
+    steps.check = await timed(() => query(`${sparql('parts/uploaded-objects.rq')}\nVALUES ?graph { <${graph}> }`));
+    steps.accept = await timed(() => update(sparql('parts/accept-upload.ru').split('VALUES ?graph { }').join(`VALUES ?graph { <${graph}> }`)));
+    const gui = steps.upload + steps.check + steps.accept;
+    const prismDelete = await timed(() => deletePart('http://example.org/bench/prism-gui#RegularPrism3000'));
+
+    const f = (s) => `${s.toFixed(2)} s`;
+    console.log('\n== store operations over HTTP (kb-server.jar, LMDB, no inference; medians of 5)');
+    console.log(`  ${smallInfo}: clear a noGrasp flag ${f(small.clearNoGrasp)}, delete a part (bearing ring, annotated) ${f(small.deletePart)}`);
+    console.log(`  ${bigInfo}: clear a noGrasp flag ${f(big.clearNoGrasp)} (${(big.clearNoGrasp / small.clearNoGrasp).toFixed(2)}x), `
+      + `delete a part ${f(big.deletePart)} (${(big.deletePart / small.deletePart).toFixed(2)}x the small store) [targets <= 1 s, flat]`);
+    console.log(`  same, with 20 concurrent readers (${reads} reads): clear a noGrasp flag ${f(loaded.clearNoGrasp)}, delete a part ${f(loaded.deletePart)}`);
+    console.log(`  GUI upload of the 3,000-face prism: ${f(gui)} (upload ${f(steps.upload)}, check ${f(steps.check)}, accept ${f(steps.accept)}); `
+      + `a plain upload of the same file ${f(plain)} (${(gui / plain).toFixed(2)}x) [target <= 15 s]; its delete ${f(prismDelete)}`);
+  } finally {
+    child.kill('SIGTERM');
+    await new Promise((r) => (child.exitCode !== null ? r() : child.on('exit', r)));
+    rmSync(work, { recursive: true, force: true });
+  }
+}
+
+async function post(url, contentType, body, accept) {
+  const r = await fetch(url, { method: 'POST', headers: { 'Content-Type': contentType, ...(accept ? { Accept: accept } : {}) }, body });
+  if (!r.ok) throw new Error(`${url}: HTTP ${r.status} ${await r.text()}`);
+  return r.text();
+}
+
+async function timed(work) {
+  const start = performance.now();
+  await work();
+  return (performance.now() - start) / 1000;
+}
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.on('error', reject);
+    s.listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
+}
