@@ -67,7 +67,7 @@ final class StatementsHandler {
         RDFFormat format = Formats.parserFormat(type).orElseThrow(() -> Formats.unsupportedMediaType(type));
         Resource[] contexts = RdfValues.contexts(p.all("context"));
         String base = p.first("baseURI") != null ? p.first("baseURI") : Exchanges.requestUrl(ex);
-        Transactions.upload(repository, conn -> {
+        Transactions.write(repository, conn -> {
             if (replace) conn.clear(contexts);
             conn.add(new ByteArrayInputStream(body), base, format, contexts);
             return null;
