@@ -1,0 +1,342 @@
+"""STEP files the project makes itself with OpenCascade: the test parts, the benchmark parts
+and the demo part. Each maker returns the bytes of a complete STEP file (AP214, written by
+OpenCascade's XCAF writer with STEP product names and, for assemblies, placements).
+
+The geometry is given here in millimetres with round numbers, so that tests can compute
+what the importer must find by hand (face counts, radii, areas, conditions).
+
+``python -m step_import.samples OUTDIR`` writes every test part to OUTDIR (the kb-plugin
+tests do this before they send the files to the server).
+"""
+from __future__ import annotations
+
+import math
+import os
+import sys
+import tempfile
+
+from OCP.APIHeaderSection import APIHeaderSection_MakeHeader
+from OCP.BRep import BRep_Builder
+from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
+from OCP.BRepBuilderAPI import (BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakePolygon,
+                                BRepBuilderAPI_MakeSolid, BRepBuilderAPI_MakeWire, BRepBuilderAPI_NurbsConvert,
+                                BRepBuilderAPI_Sewing)
+from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCone, BRepPrimAPI_MakeCylinder, BRepPrimAPI_MakePrism
+from OCP.Interface import Interface_Static
+from OCP.STEPCAFControl import STEPCAFControl_Writer
+from OCP.STEPControl import STEPControl_AsIs
+from OCP.TCollection import TCollection_ExtendedString, TCollection_HAsciiString
+from OCP.TDataStd import TDataStd_Name
+from OCP.TDocStd import TDocStd_Document
+from OCP.TopLoc import TopLoc_Location
+from OCP.TopAbs import TopAbs_ShapeEnum
+from OCP.TopExp import TopExp_Explorer
+from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Shape, TopoDS_Shell
+from OCP.UnitsMethods import UnitsMethods_LengthUnit
+from OCP.XCAFApp import XCAFApp_Application
+from OCP.XCAFDoc import XCAFDoc_DocumentTool
+from OCP.gp import gp_Ax1, gp_Ax2, gp_Ax3, gp_Dir, gp_Pln, gp_Pnt, gp_Trsf, gp_Vec
+
+from . import reading  # noqa: F401 - initialises the STEP parameters (units) of Interface_Static
+
+TIME_STAMP = "2026-01-01T00:00:00"  # a fixed header date: the same maker gives the same bytes
+
+
+# ---------------------------------------------------------------------------- writing
+def write_step(products: list[tuple[str, TopoDS_Shape]], assembly: tuple[str, list[tuple[int, gp_Trsf]]] | None = None,
+               unit: str = "MM") -> bytes:
+    """A STEP file of named products; with ``assembly = (name, [(product index, placement), …])``
+    an assembly of them. ``unit`` is the file's length unit (MM, INCH, M): the geometry stays the
+    same, OpenCascade writes its numbers in that unit."""
+    app = XCAFApp_Application.GetApplication_s()
+    doc = TDocStd_Document(TCollection_ExtendedString("MDTV-XCAF"))
+    app.InitDocument(doc)
+    try:
+        XCAFDoc_DocumentTool.SetLengthUnit_s(doc, 1.0, UnitsMethods_LengthUnit.UnitsMethods_LengthUnit_Millimeter)
+        tool = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main())
+        labels = []
+        for name, shape in products:
+            label = tool.AddShape(shape, False)
+            TDataStd_Name.Set_s(label, TCollection_ExtendedString(name))
+            labels.append(label)
+        if assembly is not None:
+            top = tool.NewShape()
+            TDataStd_Name.Set_s(top, TCollection_ExtendedString(assembly[0]))
+            for index, trsf in assembly[1]:
+                tool.AddComponent(top, labels[index], TopLoc_Location(trsf))
+            tool.UpdateAssemblies()
+        Interface_Static.SetCVal_s("write.step.unit", unit)
+        writer = STEPCAFControl_Writer()
+        writer.SetColorMode(False)
+        writer.SetLayerMode(False)
+        if not writer.Transfer(doc, STEPControl_AsIs):
+            raise RuntimeError("OpenCascade could not transfer the sample to STEP")
+        header = APIHeaderSection_MakeHeader(writer.ChangeWriter().Model())
+        header.SetTimeStamp(TCollection_HAsciiString(TIME_STAMP))
+        header.SetName(TCollection_HAsciiString(products[0][0] if assembly is None else assembly[0]))
+        fd, path = tempfile.mkstemp(suffix=".step")
+        os.close(fd)
+        try:
+            writer.Write(path)
+            with open(path, "rb") as f:
+                return f.read()
+        finally:
+            os.unlink(path)
+    finally:
+        Interface_Static.SetCVal_s("write.step.unit", "MM")
+        doc.Main().ForgetAllAttributes(True)  # frees the shapes the document holds (no Close: it was never opened in the application)
+
+
+# ---------------------------------------------------------------------------- shapes
+def _cut(shape, *tools):
+    for tool in tools:
+        op = BRepAlgoAPI_Cut(shape, tool)
+        if not op.IsDone():
+            raise RuntimeError("boolean cut failed")
+        shape = op.Shape()
+    return shape
+
+
+def _fuse(shape, *tools):
+    for tool in tools:
+        op = BRepAlgoAPI_Fuse(shape, tool)
+        if not op.IsDone():
+            raise RuntimeError("boolean fuse failed")
+        shape = op.Shape()
+    return shape
+
+
+def _box(x0, y0, z0, dx, dy, dz):
+    return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), dx, dy, dz).Shape()
+
+
+def _cylinder_z(x, y, z0, r, h):
+    return BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, y, z0), gp_Dir(0, 0, 1)), r, h).Shape()
+
+
+def _translation(x, y, z) -> gp_Trsf:
+    t = gp_Trsf()
+    t.SetTranslation(gp_Vec(x, y, z))
+    return t
+
+
+def block_shape():
+    """Block [0,60]×[0,40]×[0,30] with a through hole r = 10 along z about (15, 20) and a
+    pocket x ∈ [35,50], y ∈ [8,32], z ∈ [15,30] open at the top. 12 faces: 11 planes
+    (bottom with 1 hole, top with 2 holes: the bore and the pocket's opening; 4 sides;
+    pocket floor and 4 pocket walls), 1 cylinder (the bore)."""
+    return _cut(_box(0, 0, 0, 60, 40, 30), _cylinder_z(15, 20, -5, 10, 40), _box(35, 8, 15, 15, 24, 20))
+
+
+def block(unit: str = "MM") -> bytes:
+    return write_step([("Block with hole and pocket", block_shape())], unit=unit)
+
+
+def block_inch() -> bytes:
+    """The same block in a file whose length unit is the inch."""
+    return block("INCH")
+
+
+def block_metre() -> bytes:
+    """The same block in a file whose length unit is the metre."""
+    return block("M")
+
+
+def shaft_shape():
+    """Along z: a shaft r = 15, z ∈ [0,60], then a cone (frustum) from r = 15 at z = 60 to
+    r = 10 at z = 75, and a through bore r = 6. 5 faces: the bottom annulus r ∈ [6,15]
+    (plane), the shaft (cylinder, outwards), the cone, the top annulus r ∈ [6,10] (plane),
+    the bore (cylinder, inwards)."""
+    shaft = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 15, 60).Shape()
+    cone = BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(0, 0, 60), gp_Dir(0, 0, 1)), 15, 10, 15).Shape()
+    return _cut(_fuse(shaft, cone), _cylinder_z(0, 0, -5, 6, 90))
+
+
+def shaft() -> bytes:
+    return write_step([("Shaft with bore and cone", shaft_shape())])
+
+
+def bspline_cylinder_shape():
+    """A cylinder r = 20, z ∈ [0,50] about the z axis, every face converted to a B-spline
+    surface (what many exporters write): a lateral B-spline that is a cylinder, two
+    B-spline discs that are planes."""
+    return BRepBuilderAPI_NurbsConvert(_cylinder_z(0, 0, 0, 20, 50), True).Shape()
+
+
+def bspline_cylinder() -> bytes:
+    return write_step([("B-spline cylinder", bspline_cylinder_shape())])
+
+
+def plate_shape():
+    """Plate [0,100]×[0,60]×[0,8] with 5 through holes along z: (20,15) r 4, (50,15) r 5,
+    (80,15) r 6, (30,42) r 7, (70,42) r 8. Top and bottom faces: 1 outer and 5 inner wires."""
+    plate = _box(0, 0, 0, 100, 60, 8)
+    holes = [_cylinder_z(x, y, -2, r, 12) for x, y, r in PLATE_HOLES]
+    return _cut(plate, *holes)
+
+
+PLATE_HOLES = ((20, 15, 4), (50, 15, 5), (80, 15, 6), (30, 42, 7), (70, 42, 8))
+
+
+def plate() -> bytes:
+    return write_step([("Plate with five holes", plate_shape())])
+
+
+def assembly() -> bytes:
+    """Assembly "Fixture": a base [0,100]×[0,50]×[0,10] once, a pin (r 5, z ∈ [0,20]) twice:
+    at (20, 25, 10), and at (80, 25, 10) turned 90° about z. Two parts, three occurrences."""
+    base = _box(0, 0, 0, 100, 50, 10)
+    pin = _cylinder_z(0, 0, 0, 5, 20)
+    turned = _translation(80, 25, 10)
+    rotation = gp_Trsf()
+    rotation.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), math.pi / 2)
+    turned.Multiply(rotation)
+    return write_step([("Base", base), ("Pin", pin)],
+                      ("Fixture", [(0, gp_Trsf()), (1, _translation(20, 25, 10)), (1, turned)]))
+
+
+def wire_only() -> bytes:
+    """A STEP file with a wire and no face (nothing to grasp)."""
+    edges = BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0)).Edge(),
+                                    BRepBuilderAPI_MakeEdge(gp_Pnt(10, 0, 0), gp_Pnt(10, 10, 0)).Edge())
+    return write_step([("Just a wire", edges.Wire())])
+
+
+def repeated_names() -> bytes:
+    """Two different products that are both called "Bolt" (a short and a long one) and a "Nut"."""
+    return write_step([("Bolt", _cylinder_z(0, 0, 0, 4, 20)), ("Bolt", _cylinder_z(20, 0, 0, 4, 30)),
+                       ("Nut", _cut(_box(40, -6, 0, 12, 12, 6), _cylinder_z(46, 0, -1, 4, 8)))])
+
+
+def sliver_surface_model() -> bytes:
+    """A surface model (faces, no solid): the six faces of a 10 mm cube and a seventh, a
+    planar face whose boundary runs along one straight line (zero area), which OpenCascade
+    cannot triangulate."""
+    box = _box(0, 0, 0, 10, 10, 10)
+    builder = BRep_Builder()
+    shell = TopoDS_Shell()
+    builder.MakeShell(shell)
+    explorer = TopExp_Explorer(box, TopAbs_ShapeEnum.TopAbs_FACE)
+    while explorer.More():
+        builder.Add(shell, explorer.Current())
+        explorer.Next()
+    line = BRepBuilderAPI_MakePolygon(gp_Pnt(0, 0, 10), gp_Pnt(5, 5, 10), gp_Pnt(10, 10, 10), True).Wire()
+    builder.Add(shell, BRepBuilderAPI_MakeFace(gp_Pln(gp_Ax3(gp_Pnt(0, 0, 10), gp_Dir(0, 0, 1))), line, True).Face())
+    return write_step([("Cube faces and a sliver", shell)])
+
+
+# ---------------------------------------------------------------------------- benchmark parts
+def bench_mixed_shape(bspline_faces: int = 70):
+    """About 160 faces, ``bspline_faces`` of them written as B-splines (like the CAx-IF part
+    as1-tu-203: plates and brackets with analytic faces, round parts exported as B-splines).
+    A compound of a plate with 24 holes (6 + 24 = 30 faces), 5 slotted blocks (6 + 5 = 11
+    faces each: 55) and 25 B-spline cylinders with a bore (4 faces each: 100, of which 70
+    are B-splines when bspline_faces = 70 ... see bench_counts())."""
+    builder = BRep_Builder()
+    compound = TopoDS_Compound()
+    builder.MakeCompound(compound)
+    plate = _box(0, 0, 0, 240, 100, 10)
+    holes = [_cylinder_z(20 + 40 * (k % 6), 15 + 23 * (k // 6), -2, 4, 14) for k in range(24)]
+    builder.Add(compound, _cut(plate, *holes))
+    for k in range(5):
+        body = _box(10 + 45 * k, 0, 20, 30, 20, 20)
+        slot = _box(20 + 45 * k, -5, 30, 10, 30, 20)
+        builder.Add(compound, _cut(body, slot))
+    remaining = bspline_faces
+    for k in range(25):
+        x, y = 15 + 45 * (k % 5), 40 + 12 * (k // 5)
+        tube = _cut(_cylinder_z(x, y, 50, 5, 15), _cylinder_z(x, y, 45, 2, 25))
+        if remaining >= 4:
+            tube = BRepBuilderAPI_NurbsConvert(tube, True).Shape()
+            remaining -= 4
+        elif remaining > 0:
+            tube = _nurbs_some_faces(tube, remaining)
+            remaining = 0
+        builder.Add(compound, tube)
+    return compound
+
+
+def _nurbs_some_faces(shape, n):
+    """The shape with only its first n faces converted to B-splines (sewn back into a shell)."""
+    sewing = BRepBuilderAPI_Sewing(1e-6)
+    explorer = TopExp_Explorer(shape, TopAbs_ShapeEnum.TopAbs_FACE)
+    k = 0
+    while explorer.More():
+        face = explorer.Current()
+        sewing.Add(BRepBuilderAPI_NurbsConvert(face, True).Shape() if k < n else face)
+        k += 1
+        explorer.Next()
+    sewing.Perform()
+    return BRepBuilderAPI_MakeSolid(TopoDS.Shell(sewing.SewedShape())).Solid()
+
+
+def bench_mixed() -> bytes:
+    return write_step([("Mixed bench part", bench_mixed_shape())])
+
+
+def bench_faces_shape(pockets: int):
+    """A base plate with ``pockets`` rectangular pockets in a grid (5 faces each: 4 walls and
+    a floor) and 6 faces of its own: 5·pockets + 6 faces, all planar (the top face has one
+    inner wire per pocket)."""
+    columns = int(math.ceil(math.sqrt(pockets)))
+    rows = int(math.ceil(pockets / columns))
+    plate = _box(0, 0, 0, 10 * columns + 5, 10 * rows + 5, 10)
+    builder = BRep_Builder()
+    tools = TopoDS_Compound()
+    builder.MakeCompound(tools)
+    for k in range(pockets):
+        builder.Add(tools, _box(5 + 10 * (k % columns), 5 + 10 * (k // columns), 5, 6, 6, 10))
+    return _cut(plate, tools)
+
+
+def bench_faces(pockets: int) -> bytes:
+    return write_step([(f"Plate with {pockets} pockets", bench_faces_shape(pockets))])
+
+
+# ---------------------------------------------------------------------------- the demo part
+def pillow_block_shape():
+    """The demo part "Pillow block" (docs/demo-parts.md): a base [0,90]×[0,40]×[0,15] with two
+    mounting holes r = 5 along z about (12, 20) and (78, 20); on it a housing [25,65]×[0,40]×[15,45]
+    with a bore r = 10 along y about x = 45, z = 32."""
+    base = _box(0, 0, 0, 90, 40, 15)
+    housing = _box(25, 0, 15, 40, 40, 30)
+    body = _fuse(base, housing)
+    holes = [_cylinder_z(12, 20, -5, 5, 30), _cylinder_z(78, 20, -5, 5, 30)]
+    bore = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(45, -5, 32), gp_Dir(0, 1, 0)), 10, 50).Shape()
+    from OCP.ShapeUpgrade import ShapeUpgrade_UnifySameDomain
+    unify = ShapeUpgrade_UnifySameDomain(_cut(body, *holes, bore), True, True, True)
+    unify.Build()
+    return unify.Shape()
+
+
+def pillow_block() -> bytes:
+    return write_step([("Pillow block", pillow_block_shape())])
+
+
+TEST_PARTS = {
+    "block.step": block,
+    "block-inch.step": block_inch,
+    "block-metre.step": block_metre,
+    "shaft.step": shaft,
+    "bspline-cylinder.step": bspline_cylinder,
+    "plate.step": plate,
+    "assembly.step": assembly,
+    "wire-only.step": wire_only,
+    "repeated-names.step": repeated_names,
+    "sliver-surface-model.step": sliver_surface_model,
+}
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) != 1:
+        print("usage: python -m step_import.samples OUTDIR", file=sys.stderr)
+        return 2
+    os.makedirs(argv[0], exist_ok=True)
+    for name, make in TEST_PARTS.items():
+        with open(os.path.join(argv[0], name), "wb") as f:
+            f.write(make())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

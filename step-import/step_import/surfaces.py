@@ -1,0 +1,186 @@
+"""What a face lies on, in OntoBREP's terms, and which way its outward normal points.
+
+OntoBREP writes five analytic surface classes with their parameters (planes and cylinders
+are what the geometric conditions use) and one class for every other surface. Exporters
+routinely write planes and cylinders as B-spline surfaces; ``GeomConvert_SurfToAnaSurf``
+recognises them (within RECOGNITION_TOLERANCE over the face's own parameter range) and they
+are written as what they are.
+
+Each OntoBREP surface class fixes its own normal (DESIGN.md: a plane's is directionNormal, a
+cylinder's points away from its axis, …), which need not be OpenCascade's parametric
+normal (a left-handed frame flips it, a recognised B-spline has a parametrisation of its
+own). So ``cad:hasForwardOrientation`` is decided by comparing, at one point of the face,
+the face's outward normal with the normal that the written surface means there.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from OCP.BRep import BRep_Tool
+from OCP.BRepAdaptor import BRepAdaptor_Surface
+from OCP.GeomAbs import GeomAbs_SurfaceType
+from OCP.GeomAdaptor import GeomAdaptor_Surface
+from OCP.GeomConvert import GeomConvert_SurfToAnaSurf
+from OCP.gp import gp_Ax3, gp_Pnt, gp_Vec
+from OCP.TopAbs import TopAbs_Orientation
+from OCP.TopoDS import TopoDS_Face
+
+RECOGNITION_TOLERANCE = 1e-4  # mm: a B-spline within this of a plane or cylinder is one
+
+T = GeomAbs_SurfaceType
+FREEFORM_KINDS = {
+    T.GeomAbs_BezierSurface: "BezierSurface", T.GeomAbs_BSplineSurface: "BSplineSurface",
+    T.GeomAbs_SurfaceOfRevolution: "SurfaceOfRevolution", T.GeomAbs_SurfaceOfExtrusion: "SurfaceOfExtrusion",
+    T.GeomAbs_OffsetSurface: "OffsetSurface", T.GeomAbs_OtherSurface: "OtherSurface",
+}
+
+Vec = tuple[float, float, float]
+
+
+@dataclass
+class SurfaceInfo:
+    kind: str                  # Plane, CylindricalSurface, ConicalSurface, SphericalSurface, ToroidalSurface, FreeformSurface
+    position: Vec | None = None
+    x: Vec | None = None       # right-handed frame x, y, z (z = plane normal / axis)
+    y: Vec | None = None
+    z: Vec | None = None
+    numbers: dict[str, float] = field(default_factory=dict)  # radius, semiAngle, majorRadius, minorRadius
+    recognised_from: str | None = None  # the file's surface type when it was recognised as analytic
+    freeform_kind: str | None = None    # BSplineSurface, … for FreeformSurface
+
+
+@dataclass
+class FaceSurface:
+    surface: SurfaceInfo
+    forward: bool                      # cad:hasForwardOrientation
+    outward_sample: tuple[Vec, Vec]    # (point, outward unit normal) where it was decided
+
+
+def _vec(v) -> Vec:
+    return (v.X(), v.Y(), v.Z())
+
+
+def _sub(a: Vec, b: Vec) -> Vec:
+    return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
+
+
+def _dot(a: Vec, b: Vec) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def _scale(a: Vec, s: float) -> Vec:
+    return (a[0] * s, a[1] * s, a[2] * s)
+
+
+def _cross(a: Vec, b: Vec) -> Vec:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _frame(ax3: gp_Ax3) -> tuple[Vec, Vec, Vec, Vec]:
+    """Location and a right-handed frame (x, z × x, z) of an OpenCascade placement, left-handed or not."""
+    z = _vec(ax3.Direction())
+    x = _vec(ax3.XDirection())
+    return _vec(ax3.Location()), x, _cross(z, x), z
+
+
+def _analytic(adaptor) -> SurfaceInfo | None:
+    """The OntoBREP form of an adaptor's elementary surface, None for any other surface type."""
+    t = adaptor.GetType()
+    if t == T.GeomAbs_Plane:
+        p, x, y, z = _frame(adaptor.Plane().Position())
+        return SurfaceInfo("Plane", p, x, y, z)
+    if t == T.GeomAbs_Cylinder:
+        c = adaptor.Cylinder()
+        p, x, y, z = _frame(c.Position())
+        return SurfaceInfo("CylindricalSurface", p, x, y, z, {"radius": c.Radius()})
+    if t == T.GeomAbs_Cone:
+        c = adaptor.Cone()
+        p, x, y, z = _frame(c.Position())
+        return SurfaceInfo("ConicalSurface", p, x, y, z, {"radius": c.RefRadius(), "semiAngle": c.SemiAngle()})
+    if t == T.GeomAbs_Sphere:
+        s = adaptor.Sphere()
+        p, x, y, z = _frame(s.Position())
+        return SurfaceInfo("SphericalSurface", p, x, y, z, {"radius": s.Radius()})
+    if t == T.GeomAbs_Torus:
+        s = adaptor.Torus()
+        p, x, y, z = _frame(s.Position())
+        return SurfaceInfo("ToroidalSurface", p, x, y, z, {"majorRadius": s.MajorRadius(), "minorRadius": s.MinorRadius()})
+    return None
+
+
+def surface_of(face: TopoDS_Face) -> SurfaceInfo:
+    """The face's surface as OntoBREP writes it, in the part's frame (the face's location applied)."""
+    adaptor = BRepAdaptor_Surface(face, True)
+    info = _analytic(adaptor)
+    if info is not None:
+        return info
+    kind = FREEFORM_KINDS.get(adaptor.GetType(), "OtherSurface")
+    # BRep_Tool.Surface_s(face) is the surface with the face's location applied (a copy if located)
+    converter = GeomConvert_SurfToAnaSurf(BRep_Tool.Surface_s(face))
+    try:
+        analytic = converter.ConvertToAnalytical(
+            RECOGNITION_TOLERANCE, adaptor.FirstUParameter(), adaptor.LastUParameter(),
+            adaptor.FirstVParameter(), adaptor.LastVParameter())
+    except Exception:  # noqa: BLE001 - OpenCascade's Standard_Failure: not recognisable, keep it free-form
+        analytic = None
+    if analytic is not None:
+        info = _analytic(GeomAdaptor_Surface(analytic))
+        if info is not None:
+            info.recognised_from = kind
+            return info
+    return SurfaceInfo("FreeformSurface", freeform_kind=kind)
+
+
+def convention_normal(info: SurfaceInfo, point: Vec) -> Vec | None:
+    """The normal the OntoBREP surface means at a point on it (unnormalised), None for free-form surfaces."""
+    if info.kind == "Plane":
+        return info.z
+    if info.kind == "FreeformSurface":
+        return None
+    d = _sub(point, info.position)
+    if info.kind == "SphericalSurface":
+        return d
+    radial = _sub(d, _scale(info.z, _dot(d, info.z)))  # away from the axis
+    if info.kind in ("CylindricalSurface", "ConicalSurface"):
+        return radial
+    # torus: away from the circle through the centres of its tube
+    r = math.sqrt(_dot(radial, radial))
+    if r == 0:
+        return None
+    centre = _scale(radial, info.numbers["majorRadius"] / r)
+    return _sub(d, centre)
+
+
+def outward_sample(face: TopoDS_Face, flipped_solid: bool) -> tuple[Vec, Vec] | None:
+    """A point of the face and its outward normal there: the parametric normal, negated for a
+    reversed face and again when the whole solid is inside out. None on a degenerate surface."""
+    adaptor = BRepAdaptor_Surface(face, True)
+    u0, u1 = adaptor.FirstUParameter(), adaptor.LastUParameter()
+    v0, v1 = adaptor.FirstVParameter(), adaptor.LastVParameter()
+    sign = -1.0 if face.Orientation() == TopAbs_Orientation.TopAbs_REVERSED else 1.0
+    if flipped_solid:
+        sign = -sign
+    point, du, dv = gp_Pnt(), gp_Vec(), gp_Vec()
+    for fu, fv in ((0.5, 0.5), (0.37, 0.61), (0.23, 0.29), (0.71, 0.83)):  # avoid poles and apexes
+        adaptor.D1(u0 + fu * (u1 - u0), v0 + fv * (v1 - v0), point, du, dv)
+        n = du.Crossed(dv)
+        length = n.Magnitude()
+        if length > 1e-12:
+            return _vec(point), _scale(_vec(n), sign / length)
+    return None
+
+
+def analyse(face: TopoDS_Face, flipped_solid: bool) -> FaceSurface:
+    info = surface_of(face)
+    sample = outward_sample(face, flipped_solid)
+    if sample is None:
+        return FaceSurface(info, True, ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+    point, outward = sample
+    meant = convention_normal(info, point)
+    if meant is None:
+        # a free-form surface's normal is its parametric one: forward = as oriented in the solid
+        forward = (face.Orientation() != TopAbs_Orientation.TopAbs_REVERSED) != flipped_solid
+    else:
+        forward = _dot(meant, outward) > 0
+    return FaceSurface(info, forward, sample)

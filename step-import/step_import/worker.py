@@ -1,0 +1,85 @@
+"""The server's warm converter (kb-plugin's StepWorker starts ``python -m step_import.worker``).
+
+Importing OpenCascade takes seconds; a worker that stays up answers a file in the time of
+its conversion. The protocol, one request at a time, on standard input and output:
+
+  request:  one JSON line {"length": N, "name": "…", "relativeDeflection": r, "angularDeflection": a}
+            then N bytes of STEP
+  answer:   one JSON line {"ok": true, "length": M, "warnings": [...], "namespace": "…",
+            "parts": [{"iri", "label", "faces"}], "seconds": s} then M bytes of UTF-8 Turtle,
+            or {"ok": false, "kind": "input"|"internal", "error": "…"} (input: the file is refused)
+
+The first line the worker writes is {"ready": true} once it has converted a small part of
+its own (so that the first real file does not pay for loading libraries). End of input ends it.
+"""
+from __future__ import annotations
+
+import json
+import sys
+import time
+import traceback
+
+from .quiet import claim_stdout
+
+
+def _read_exactly(stream, n: int) -> bytes:
+    chunks, left = [], n
+    while left > 0:
+        chunk = stream.read(left)
+        if not chunk:
+            raise EOFError("input ended in the middle of a request")
+        chunks.append(chunk)
+        left -= len(chunk)
+    return b"".join(chunks)
+
+
+def _answer(out, header: dict, body: bytes = b"") -> None:
+    out.write(json.dumps(header).encode("utf-8") + b"\n" + body)
+    out.flush()
+
+
+def serve(inp, out) -> None:
+    from . import Options, StepImportError, convert, samples
+    convert(samples.write_step([("warm-up", samples.shaft_shape())]))
+    _answer(out, {"ready": True})
+    while True:
+        line = inp.readline()
+        if not line:
+            return
+        try:
+            request = json.loads(line)
+            data = _read_exactly(inp, int(request["length"]))
+        except (ValueError, KeyError, EOFError) as e:
+            _answer(out, {"ok": False, "kind": "internal", "error": f"bad request to the worker: {e}"})
+            return
+        started = time.perf_counter()
+        try:
+            options = Options()
+            if request.get("relativeDeflection") is not None:
+                options.relative_deflection = float(request["relativeDeflection"])
+            if request.get("angularDeflection") is not None:
+                options.angular_deflection = float(request["angularDeflection"])
+            result = convert(data, request.get("name"), options)
+        except StepImportError as e:
+            _answer(out, {"ok": False, "kind": "input", "error": str(e)})
+            continue
+        except Exception as e:  # noqa: BLE001 - a converter bug or an OpenCascade failure: report, keep serving
+            traceback.print_exc(file=sys.stderr)
+            _answer(out, {"ok": False, "kind": "internal", "error": f"{type(e).__name__}: {e}"})
+            continue
+        body = result.turtle.encode("utf-8")
+        _answer(out, {
+            "ok": True, "length": len(body), "warnings": result.warnings, "namespace": result.namespace,
+            "parts": [{"iri": p.iri, "label": p.label, "faces": p.stats.faces} for p in result.parts],
+            "seconds": round(time.perf_counter() - started, 3),
+        }, body)
+
+
+def main() -> int:
+    out = claim_stdout()
+    serve(sys.stdin.buffer, out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
