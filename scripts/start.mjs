@@ -5,6 +5,7 @@ import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { ensureStepImportEnv } from './step-import-env.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const jar = join(root, 'kb-plugin', 'target', 'kb-server.jar');
@@ -75,7 +76,10 @@ if (existsSync(frontendPkg)) {
 }
 // ---- END FRONTEND BUILD HOOK ----
 
-// 3. Run the server; Ctrl-C reaches it (its shutdown hook stops HTTP and the store cleanly).
+// 3. The STEP importer's Python environment (POST /import/step); without it the rest still runs.
+if (!ensureStepImportEnv().ok) console.error('Starting without the STEP import (POST /import/step answers 503).');
+
+// 4. Run the server; Ctrl-C reaches it (its shutdown hook stops HTTP and the store cleanly).
 const child = spawn('java', ['-jar', jar], { cwd: root, stdio: 'inherit', env: process.env });
 child.on('error', (e) => {
   console.error(`Cannot start java: ${e.message}`);

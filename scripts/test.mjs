@@ -6,6 +6,7 @@ import { spawn } from 'node:child_process';
 import { existsSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { ensureStepImportEnv, stepImportDir } from './step-import-env.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const isWindows = process.platform === 'win32';
@@ -126,8 +127,28 @@ const playwright = {
   },
 };
 
+// ---- the STEP importer (step-import/): pytest in its virtual environment ----
+// The environment is made before any suite runs: the Maven suite's STEP endpoint tests need it too.
+const stepEnv = ensureStepImportEnv();
+
+const pytest = {
+  name: 'STEP importer (pytest, OpenCascade)',
+  async run() {
+    if (!stepEnv.ok) return { passed: 0, failed: 0, skipped: 0, ok: false };
+    const report = join(stepImportDir, 'test-results', 'pytest.xml');
+    rmSync(report, { force: true });
+    const code = await exec(stepEnv.python, ['-m', 'pytest', 'tests', '-q', '-p', 'no:cacheprovider', `--junitxml=${report}`],
+      { cwd: stepImportDir });
+    if (!existsSync(report)) return { passed: 0, failed: 0, skipped: 0, ok: false };
+    const tag = readFileSync(report, 'utf8').match(/<testsuite\b[^>]*>/);
+    const attr = (n) => Number(((tag ? tag[0] : '').match(new RegExp(`\\s${n}="(\\d+)"`)) || [0, 0])[1]);
+    const failed = attr('failures') + attr('errors');
+    return { passed: attr('tests') - failed - attr('skipped'), failed, skipped: attr('skipped'), ok: code === 0 };
+  },
+};
+
 // ---- SUITES: add more here ----
-const SUITES = [maven, vitest, playwright];
+const SUITES = [maven, pytest, vitest, playwright];
 
 const total = { passed: 0, failed: 0, skipped: 0 };
 const broken = [];
