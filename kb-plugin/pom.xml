@@ -96,6 +96,9 @@
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
             <project.root>${project.basedir}/..</project.root>
+            <!-- the STEP importer (step-import/.venv, made by npm test); servers in tests start its worker on first use -->
+            <STEP_IMPORT_DIR>${project.basedir}/../step-import</STEP_IMPORT_DIR>
+            <STEP_IMPORT>lazy</STEP_IMPORT>
             <!-- stock RDF4J Server test harness: where the WAR below is copied to -->
             <stock.rdf4j.war>${stock-rdf4j.war}</stock.rdf4j.war>
           </systemPropertyVariables>
@@ -117,6 +120,8 @@
           <trimStackTrace>false</trimStackTrace>
           <systemPropertyVariables>
             <project.root>${project.basedir}/..</project.root>
+            <STEP_IMPORT_DIR>${project.basedir}/../step-import</STEP_IMPORT_DIR>
+            <STEP_IMPORT>lazy</STEP_IMPORT>
             <stock.rdf4j.war>${stock-rdf4j.war}</stock.rdf4j.war>
             <plugin.jar>${project.build.directory}/kb-plugin-functions.jar</plugin.jar>
           </systemPropertyVariables>

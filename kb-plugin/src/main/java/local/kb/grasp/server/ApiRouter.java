@@ -9,7 +9,7 @@ import java.util.Set;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /** The one HTTP handler: CORS, routing by path, and turning every failure into a clean answer. */
-final class ApiRouter implements HttpHandler {
+final class ApiRouter implements HttpHandler, AutoCloseable {
     private static final String REPO = "/repositories/" + StoreConfig.REPOSITORY_ID;
 
     private final StoreConfig config;
@@ -18,6 +18,7 @@ final class ApiRouter implements HttpHandler {
     private final GraphStoreHandler graphs;
     private final RepositoryInfoHandler info;
     private final StaticFilesHandler files;
+    private final StepImportHandler stepImport;
     private final Set<String> corsOrigins;
     private final AtomicInteger inFlight = new AtomicInteger();
 
@@ -28,6 +29,7 @@ final class ApiRouter implements HttpHandler {
         this.graphs = new GraphStoreHandler(repository, config);
         this.info = new RepositoryInfoHandler(repository);
         this.files = files;
+        this.stepImport = new StepImportHandler(config, StepImportConfig.fromEnvironment());
         this.corsOrigins = config.corsOrigins();
     }
 
@@ -60,6 +62,16 @@ final class ApiRouter implements HttpHandler {
         return inFlight.get();
     }
 
+    StepImportHandler stepImport() {
+        return stepImport;
+    }
+
+    /** Stops what the router started beside the store (the STEP converter's worker process). */
+    @Override
+    public void close() {
+        stepImport.close();
+    }
+
     private void route(HttpExchange ex) throws IOException {
         String path = ex.getRequestURI().getPath();
         if (path.length() > 1 && path.endsWith("/")) path = path.substring(0, path.length() - 1);
@@ -67,6 +79,8 @@ final class ApiRouter implements HttpHandler {
             info.protocol(ex);
         } else if (path.equals("/repositories")) {
             info.repositories(ex);
+        } else if (path.equals(StepImportHandler.PATH)) {
+            stepImport.handle(ex);
         } else if (path.equals(REPO)) {
             query.handle(ex);
         } else if (path.startsWith(REPO + "/")) {

@@ -110,12 +110,18 @@ public final class KnowledgeBaseServer implements AutoCloseable {
         return config;
     }
 
+    /** The STEP import's handler (tests reach its worker process through it). */
+    StepImportHandler stepImport() {
+        return router.stepImport();
+    }
+
     /** Stops HTTP (letting running exchanges finish for up to 2 s), then shuts the repository down. */
     @Override
     public void close() {
         if (closed.getAndIncrement() > 0) return;
         // HttpServer.stop(n) of JDK 17 waits the full n seconds: wait only when requests are running
         http.stop(router.inFlight() > 0 ? 2 : 0);
+        router.close();
         workers.shutdown();
         try {
             if (!workers.awaitTermination(5, TimeUnit.SECONDS)) workers.shutdownNow();

@@ -1,0 +1,89 @@
+package local.kb.grasp.server;
+
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import com.sun.net.httpserver.HttpExchange;
+
+import java.io.IOException;
+import java.util.Set;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * {@code POST /import/step}: a STEP file (AP203/AP214/AP242) as the request body, answered with
+ * its parts as OntoBREP Turtle ({@code text/turtle}); nothing is stored. The client then
+ * uploads that Turtle the usual way (temporary graph, check, move: sparql/parts/).
+ *
+ * <p>Query parameters: {@code name} (the part's label; an assembly's, with one part per solid),
+ * {@code deflection} (mesh deflection as a fraction of each part's size, default 0.001) and
+ * {@code angularDeflection} (radians, default 0.05). Answer headers: {@code X-Import-Warnings}
+ * (a JSON array of sentences, ASCII, e.g. faces OpenCascade could not triangulate),
+ * {@code X-Import-Namespace} (the namespace of every IRI the file got: the same file always
+ * gets the same one) and {@code X-Import-Parts} (how many parts). Limits: the server's body limit
+ * (413) and time limit (503, the converter is stopped); a file the converter refuses is a 400.
+ */
+final class StepImportHandler implements AutoCloseable {
+    static final String PATH = "/import/step";
+    static final Set<String> MEDIA_TYPES = Set.of("model/step", "application/step", "application/octet-stream");
+    private static final ObjectMapper ASCII_JSON = new ObjectMapper().configure(JsonGenerator.Feature.ESCAPE_NON_ASCII, true);
+
+    private final StoreConfig config;
+    private final StepImportConfig stepConfig;
+    private final StepWorker worker;
+
+    StepImportHandler(StoreConfig config, StepImportConfig stepConfig) {
+        this.config = config;
+        this.stepConfig = stepConfig;
+        this.worker = new StepWorker(stepConfig);
+        if (stepConfig.mode() == StepImportConfig.Mode.ON) worker.startInBackground();
+    }
+
+    void handle(HttpExchange ex) throws IOException {
+        if (!ex.getRequestMethod().equals("POST")) throw ApiException.methodNotAllowed(ex.getRequestMethod());
+        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(config.queryTimeoutSeconds());
+        if (stepConfig.mode() == StepImportConfig.Mode.OFF) {
+            throw new ApiException(503, "the STEP import is switched off on this server (STEP_IMPORT=off)");
+        }
+        byte[] step = Exchanges.readBody(ex, config.maxBodyBytes()); // read first: the client then sees the answer
+        String type = Exchanges.mediaType(ex);
+        if (!MEDIA_TYPES.contains(type)) {
+            throw new ApiException(415, "send the STEP file as the request body with Content-Type model/step, "
+                    + "application/step or application/octet-stream" + (type.isEmpty() ? "" : " (not " + type + ")"));
+        }
+        if (step.length == 0) throw ApiException.badRequest("the request body is empty: send the STEP file as the body");
+        Params params = new Params(Exchanges.queryParams(ex));
+        ObjectNode options = JsonNodeFactory.instance.objectNode();
+        String name = params.first("name");
+        if (name != null && !name.isBlank()) options.put("name", name.trim());
+        putNumber(options, params, "deflection", "relativeDeflection");
+        putNumber(options, params, "angularDeflection", "angularDeflection");
+        StepWorker.Conversion result = worker.convert(step, options, deadline, config.queryTimeoutSeconds());
+        var headers = ex.getResponseHeaders();
+        headers.set("X-Import-Warnings", ASCII_JSON.writeValueAsString(result.warnings()));
+        headers.set("X-Import-Namespace", result.namespace());
+        headers.set("X-Import-Parts", Integer.toString(result.parts()));
+        headers.set("Access-Control-Expose-Headers", "X-Import-Warnings, X-Import-Namespace, X-Import-Parts");
+        Exchanges.send(ex, 200, "text/turtle; charset=UTF-8", result.turtle());
+    }
+
+    private static void putNumber(ObjectNode options, Params params, String parameter, String field) {
+        String v = params.first(parameter);
+        if (v == null || v.isBlank()) return;
+        try {
+            options.put(field, Double.parseDouble(v.trim()));
+        } catch (NumberFormatException e) {
+            throw ApiException.badRequest("parameter '" + parameter + "' must be a number, got '" + v + "'");
+        }
+    }
+
+    /** The worker's process id, -1 when none runs (tests). */
+    long workerPid() {
+        return worker.pid();
+    }
+
+    @Override
+    public void close() {
+        worker.close();
+    }
+}
