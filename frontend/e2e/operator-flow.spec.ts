@@ -20,7 +20,7 @@ test('operator flow: pick CubeBlock, mark a face noGrasp, annotate, plan with th
 
   await page.goto(base() + '/');
   const rows = page.locator('[data-testid=parts-table] tbody tr[data-part]');
-  await expect(rows).toHaveCount(6);
+  await expect(rows).toHaveCount(7);
   await page.getByRole('searchbox', { name: 'Search parts by name' }).fill('cube');
   await expect(rows).toHaveCount(1);
   await expect(rows.first()).toContainText('Cube block');
@@ -143,23 +143,23 @@ test('stored noGrasp flags show when the Annotator opens and can be cleared', as
 test('upload a part, refuse broken and non-OntoBREP files, delete the part', async ({ page }) => {
   await page.goto(base() + '/parts');
   const rows = page.locator('[data-testid=parts-table] tbody tr[data-part]');
-  await expect(rows).toHaveCount(6);
+  await expect(rows).toHaveCount(7);
   const input = page.getByTestId('upload-input');
 
   await input.setInputFiles({ name: 'broken.ttl', mimeType: 'text/turtle',
     buffer: Buffer.from('@prefix ex: <http://example.org/> .\nex:a ex:b ex:c .\nex:d ex:e "unterminated .\n') });
   await expect(page.getByTestId('upload-error')).toContainText('broken.ttl');
   await expect(page.getByTestId('upload-error')).toContainText(/line 3/);
-  await expect(rows).toHaveCount(6);
+  await expect(rows).toHaveCount(7);
 
   await input.setInputFiles({ name: 'plain.ttl', mimeType: 'text/turtle',
     buffer: Buffer.from('@prefix ex: <http://example.org/> .\nex:a ex:b ex:c .\n') });
   await expect(page.getByTestId('upload-error')).toContainText('no OntoBREP part');
-  await expect(rows).toHaveCount(6);
+  await expect(rows).toHaveCount(7);
   await page.screenshot({ path: `${shots}/8-upload-error.png` });
 
   await input.setInputFiles({ name: 'e2e-box.ttl', mimeType: 'text/turtle', buffer: Buffer.from(boxTurtle()) });
-  await expect(rows).toHaveCount(7);
+  await expect(rows).toHaveCount(8);
   const row = page.locator('tr[data-part$="#E2ETestBox"]');
   await expect(row).toContainText('E2E test box');
   await expect(row.locator('td').nth(1)).toHaveText('6');
@@ -169,12 +169,12 @@ test('upload a part, refuse broken and non-OntoBREP files, delete the part', asy
   await rendered(page);
   expect((await pixelStats(page, page.locator('app-part-viewer canvas'))).variance).toBeGreaterThan(50);
   await page.goto(base() + '/parts');
-  await expect(rows).toHaveCount(7);
+  await expect(rows).toHaveCount(8);
 
   await row.getByRole('button', { name: 'Delete' }).click();
   await expect(page.getByRole('dialog')).toContainText('Delete E2E test box?');
   await page.getByRole('button', { name: 'Delete part' }).click();
-  await expect(rows).toHaveCount(6);
+  await expect(rows).toHaveCount(7);
   await expect(page.locator('tr[data-part$="#E2ETestBox"]')).toHaveCount(0);
 });
 
@@ -187,7 +187,7 @@ test('store errors are shown where the user acted, never a blank screen', async 
   await page.goto(base() + '/settings');
   await page.getByRole('button', { name: 'Use the default' }).click();
   await page.getByRole('link', { name: 'Parts' }).click();
-  await expect(page.locator('[data-testid=parts-table] tbody tr[data-part]')).toHaveCount(6);
+  await expect(page.locator('[data-testid=parts-table] tbody tr[data-part]')).toHaveCount(7);
   // an unknown part in a deep link
   await page.goto(base() + '/parts/' + encodeURIComponent('http://example.org/none#Nothing') + '/annotate');
   await expect(page.getByRole('alert')).toContainText('no OntoBREP shape');

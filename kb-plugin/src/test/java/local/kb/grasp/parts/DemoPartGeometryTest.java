@@ -211,8 +211,9 @@ class DemoPartGeometryTest {
             assertEquals(Files.readString(committed.resolve(rel)), Files.readString(tmp.resolve(rel)),
                     rel + " differs from a fresh generation: rerun GenerateDemoParts");
         }
+        // pillow-block.ttl comes from a STEP file through step-import (its regeneration: step-import/tests/test_demo.py)
         assertEquals(Set.of("cube-block.ttl", "cylinder-basic.ttl", "grasp-dev-obj.ttl", "bearing-ring.ttl",
-                "slotted-block.ttl", "flanged-shaft.ttl"), Set.copyOf(listTtl(committed.resolve("parts"))));
+                "slotted-block.ttl", "flanged-shaft.ttl", "pillow-block.ttl"), Set.copyOf(listTtl(committed.resolve("parts"))));
     }
 
     static List<String> listTtl(Path dir) throws IOException {

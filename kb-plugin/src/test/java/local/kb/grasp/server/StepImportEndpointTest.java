@@ -270,6 +270,24 @@ class StepImportEndpointTest {
                 c("PlanarFaceOutwards", 25 * PI), c("PlanarFaceOutwards", 25 * PI)), conditions(pin));
     }
 
+    /** The demo part from STEP (ontologies/parts/pillow-block.ttl, docs/demo-parts.md), as the server loaded it. */
+    @Test
+    void demoPillowBlock() throws Exception {
+        List<BindingSet> found = select("PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#> "
+                + "SELECT ?o WHERE { ?o rdfs:label \"Pillow block\" . FILTER (STRSTARTS(STR(?o), \"http://kb.local/rest/kb/cad/pillow-block-\")) }");
+        assertEquals(1, found.size());
+        String block = found.get(0).getValue("o").stringValue();
+        annotate(block);
+        String out = "TwoParallelPlanarFacesOutwards", planar = "PlanarFaceOutwards", bore = "CylindricalFaceInwards";
+        double baseTop = 1000 - 25 * PI, side = 2550 - 100 * PI;
+        assertConditions(List.of(c(out, 45, 1600), c(out, 15, baseTop), c(out, 15, baseTop), c(out, 90, 600), c(out, 40, 1200),
+                c(out, 40, side), c(bore, 10), c(bore, 5), c(bore, 5),
+                c(planar, 3600 - 50 * PI), c(planar, baseTop), c(planar, baseTop), c(planar, 600), c(planar, 600), c(planar, side),
+                c(planar, side), c(planar, 1600), c(planar, 1200), c(planar, 1200)), conditions(block));
+        assertMatches(Map.of("PlanarParallelFromOutsideGrasp", new int[] {6, 0}, "CylindricalParallelFromInsideGrasp", new int[] {1, 2}),
+                schunkMatches(block));
+    }
+
     @Test
     void sameFileSameAnswerAndAFaceThatCannotBeTriangulatedIsNamed() throws Exception {
         HttpResponse<String> first = importStep("shaft.step", ""), second = importStep("shaft.step", "");
