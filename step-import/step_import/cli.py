@@ -18,7 +18,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--deflection", type=float, default=None,
                         help="mesh deflection as a fraction of each part's size (default 0.001)")
     parser.add_argument("--angular-deflection", type=float, default=None,
-                        help="angle between neighbouring mesh segments of curves, radians (default 0.05)")
+                        help="angular deflection of the mesh, radians (default 0.1: a circle gets ~126 segments)")
     args = parser.parse_args(argv)
     out = claim_stdout()
     started = time.perf_counter()

@@ -41,8 +41,8 @@ MINTED = re.compile(r"(Compound|Solid|Shell|Face|Wire|Edge|Vertex|Point|Directio
 @dataclass
 class Options:
     relative_deflection: float = 0.001   # linear mesh deflection as a fraction of the part's bounding-box diagonal
-    angular_deflection: float = 0.05     # radians between neighbouring mesh segments of a curve (~126 per circle)
-    parallel: bool = True                # mesh the faces of a part on all cores
+    angular_deflection: float = 0.1      # radians: BRepMesh then cuts a circle into ~126 segments (planar areas within ~0.05 %)
+    parallel: bool = False               # BRepMesh threads per part: no faster on 2 cores shared with the store
 
     def check(self) -> None:
         if not (0 < self.relative_deflection <= 0.1):

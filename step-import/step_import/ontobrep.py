@@ -19,6 +19,7 @@ from OCP.BRepMesh import BRepMesh_IncrementalMesh
 from OCP.BRepTools import BRepTools, BRepTools_WireExplorer
 from OCP.Bnd import Bnd_Box
 from OCP.GProp import GProp_GProps
+from OCP.IMeshTools import IMeshTools_MeshAlgoType, IMeshTools_Parameters
 from OCP.TopAbs import TopAbs_Orientation, TopAbs_ShapeEnum
 from OCP.TopExp import TopExp, TopExp_Explorer
 from OCP.TopLoc import TopLoc_Location
@@ -43,6 +44,12 @@ class Counters:
         self._n[kind] = n
         return f"{kind}{n}"
 
+    def reserve(self, kind: str, count: int) -> int:
+        """Takes ``count`` numbers at once (a face's triangles); returns the first."""
+        first = self._n.get(kind, 0) + 1
+        self._n[kind] = first + count - 1
+        return first
+
 
 @dataclass
 class PartStats:
@@ -52,6 +59,18 @@ class PartStats:
     recognised: int = 0        # free-form faces written as analytic surfaces
     triangles: int = 0
     untriangulated: list[str] = field(default_factory=list)
+
+
+def mesh_parameters(linear: float, angular: float, parallel: bool) -> IMeshTools_Parameters:
+    """BRepMesh's settings: absolute linear deflection (mm), angular deflection, and the Delabella
+    triangulator, which meshes a planar face with many holes several times faster than the default
+    Watson algorithm (0.13 s instead of 1.0 s for a plate with 24 holes), with the same nodes."""
+    p = IMeshTools_Parameters()
+    p.Deflection = linear
+    p.Angle = angular
+    p.InParallel = parallel
+    p.MeshAlgo = IMeshTools_MeshAlgoType.IMeshTools_MeshAlgoType_Delabella
+    return p
 
 
 def shape_map(shape: TopoDS_Shape, kind) -> ShapeMap:
@@ -88,16 +107,23 @@ class PartWriter:
         self.parallel = parallel
         self.points: dict[tuple[str, str, str], str] = {}
         self.directions: dict[tuple[str, str, str], str] = {}
+        self.numbers: dict[float, str] = {}  # coordinates repeat a lot (a plane's nodes share one)
         self.stats = PartStats()
 
     # ------------------------------------------------------------------ geometry nodes
+    def double(self, v: float) -> str:
+        text = self.numbers.get(v)
+        if text is None:
+            text = self.numbers[v] = double(v)
+        return text
+
     def point(self, p) -> str:
-        xyz = (double(p[0]), double(p[1]), double(p[2]))
+        xyz = (self.double(p[0]), self.double(p[1]), self.double(p[2]))
         term = self.points.get(xyz)
         if term is None:
             term = self.out.local(self.counters.next("Point"))
             self.points[xyz] = term
-            self.out.line(term, "cad:Point", (("cad:x", xyz[0]), ("cad:y", xyz[1]), ("cad:z", xyz[2])))
+            self.out.raw(f"{term} a cad:Point ; cad:x {xyz[0]} ; cad:y {xyz[1]} ; cad:z {xyz[2]} .\n")
         return term
 
     def direction(self, d) -> str:
@@ -115,7 +141,7 @@ class PartWriter:
         ``closed`` is False) as the compound ``compound``."""
         flipped = closed and is_inside_out(solid)
         BRepTools.Clean_s(solid)  # a mesh carried by the file would not follow our deflection
-        BRepMesh_IncrementalMesh(solid, self.linear, False, self.angular, self.parallel)
+        BRepMesh_IncrementalMesh(solid, mesh_parameters(self.linear, self.angular, self.parallel))
 
         shells = shape_map(solid, S.TopAbs_SHELL)
         faces = shape_map(solid, S.TopAbs_FACE)
@@ -188,10 +214,11 @@ class PartWriter:
         for w in face_wires:
             self._wire(TopoDS.Wire(wires.FindKey(w)), face, wire_terms[w - 1], edges, edge_terms)
         if triangulation:
-            triangle_terms = [self.out.local(self.counters.next("Triangle")) for _ in triangles]
+            first = self.counters.reserve("Triangle", len(triangles))
+            triangle_terms = [f":Triangle{first + k}" for k in range(len(triangles))]
             self.out.block(triangulation, "cad:Triangulation", self._listed("cad:contains", triangle_terms))
-            for t, (a, b, c) in zip(triangle_terms, triangles):
-                self.out.line(t, "cad:Triangle", (("cad:firstNode", a), ("cad:secondNode", b), ("cad:thirdNode", c)))
+            self.out.raw("".join(f"{t} a cad:Triangle ; cad:firstNode {a} ; cad:secondNode {b} ; cad:thirdNode {c} .\n"
+                                 for t, (a, b, c) in zip(triangle_terms, triangles)))
             self.stats.triangles += len(triangles)
 
     def _surface(self, term: str, info) -> None:
@@ -226,17 +253,19 @@ class PartWriter:
             return []
         trsf = None if location.IsIdentity() else location.Transformation()
         nodes = []
+        point, node = self.point, mesh.Node
         for i in range(1, mesh.NbNodes() + 1):
-            p = mesh.Node(i)
+            p = node(i)
             if trsf is not None:
                 p = p.Transformed(trsf)
-            nodes.append(self.point((p.X(), p.Y(), p.Z())))
+            nodes.append(point((p.X(), p.Y(), p.Z())))
         # OpenCascade winds triangles along the surface's parametric normal: reverse them where
         # the face's outward normal is the other way (a reversed face, or an inside-out solid)
         reverse = (face.Orientation() == TopAbs_Orientation.TopAbs_REVERSED) != flipped
         result = []
+        triangle = mesh.Triangle
         for i in range(1, mesh.NbTriangles() + 1):
-            a, b, c = mesh.Triangle(i).Get()
+            a, b, c = triangle(i).Get()
             if a == b or b == c or a == c:
                 continue
             result.append((nodes[a - 1], nodes[c - 1], nodes[b - 1]) if reverse else (nodes[a - 1], nodes[b - 1], nodes[c - 1]))

@@ -87,6 +87,10 @@ class TurtleWriter:
         """A small subject on one line (points, directions, triangles: most of a part's subjects)."""
         self._chunks.append(f"{subject} a {type_term}" + "".join(f" ; {p} {o}" for p, o in pairs) + " .\n")
 
+    def raw(self, text: str) -> None:
+        """Ready Turtle text (the writer's hot path: points and triangles)."""
+        self._chunks.append(text)
+
     def render(self) -> str:
         head = [f"# {c}\n" for c in self.comments]
         head += [f"@prefix {p}: <{ns}> .\n" for p, ns in self.prefixes]

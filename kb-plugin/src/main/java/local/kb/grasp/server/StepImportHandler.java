@@ -17,7 +17,7 @@ import java.util.concurrent.TimeUnit;
  *
  * <p>Query parameters: {@code name} (the part's label; an assembly's, with one part per solid),
  * {@code deflection} (mesh deflection as a fraction of each part's size, default 0.001) and
- * {@code angularDeflection} (radians, default 0.05). Answer headers: {@code X-Import-Warnings}
+ * {@code angularDeflection} (radians, default 0.1). Answer headers: {@code X-Import-Warnings}
  * (a JSON array of sentences, ASCII, e.g. faces OpenCascade could not triangulate),
  * {@code X-Import-Namespace} (the namespace of every IRI the file got: the same file always
  * gets the same one) and {@code X-Import-Parts} (how many parts). Limits: the server's body limit
