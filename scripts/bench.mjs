@@ -1,14 +1,17 @@
 // npm run bench: the knowledge base's scale benchmarks (docs/benchmarks.md). Compiles the
 // test classes, then runs local.kb.grasp.bench.AnnotationBenchmark on the product's store
 // stack; it prints its figures and the ratios against baselines measured in the same run.
-// Last, the product itself: kb-server.jar started as `npm start` starts it (warm-up on), the
+// Then the product itself: kb-server.jar started as `npm start` starts it (warm-up on), the
 // benchmark prism uploaded and annotated over HTTP with the requests the GUI's Annotator sends.
+// Last, the STEP import (`npm run bench -- --step` runs it alone): STEP files made by OpenCascade
+// converted by POST /import/step with a warm worker, against a cold command-line conversion.
 import { spawn, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join, dirname, delimiter } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { ensureStepImportEnv, stepImportDir } from './step-import-env.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const plugin = join(root, 'kb-plugin');
@@ -26,12 +29,15 @@ const main = 'local.kb.grasp.bench.AnnotationBenchmark';
 // 1. everything in a fresh JVM ("cold" = nothing compiled yet); 2. a second fresh JVM that first
 // runs the server's start-up warm-up, then annotates: what an operator meets after `npm start`
 // (`npm run bench -- --http-only` runs step 3 alone)
-if (!process.argv.includes('--http-only')) {
+const stepOnly = process.argv.includes('--step');
+if (!process.argv.includes('--http-only') && !stepOnly) {
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main], root);
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main, '--after-warm-up'], root);
 }
 // 3. the same over HTTP, against the real server
-await overHttp();
+if (!stepOnly) await overHttp();
+// 4. the STEP import
+if (!process.argv.includes('--http-only')) await stepImport();
 
 async function overHttp() {
   const work = mkdtempSync(join(tmpdir(), 'kb-bench-http-'));
@@ -78,6 +84,107 @@ async function overHttp() {
   } finally {
     child.kill('SIGTERM');
     await new Promise((r) => (child.exitCode !== null ? r() : child.on('exit', r)));
+    rmSync(work, { recursive: true, force: true });
+  }
+}
+
+/** The server started as `npm start` starts it, on a free loopback port; resolves when `ready` matches its log. */
+async function startServer(work, env, ready) {
+  const port = await freePort();
+  const child = spawn('java', ['-jar', join(plugin, 'target', 'kb-server.jar')], {
+    cwd: root,
+    env: { ...process.env, ...env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: join(work, 'data') },
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  const server = { child, log: '', url: `http://127.0.0.1:${port}` };
+  child.stdout.on('data', (d) => (server.log += d));
+  child.stderr.on('data', (d) => (server.log += d));
+  const deadline = Date.now() + 180_000;
+  while (!ready.test(server.log)) {
+    if (child.exitCode !== null) throw new Error(`the server exited (${child.exitCode}):\n${server.log}`);
+    if (Date.now() > deadline) throw new Error(`no ${ready} in the log after 180 s:\n${server.log}`);
+    await new Promise((r) => setTimeout(r, 200));
+  }
+  return server;
+}
+
+async function stopServer(server) {
+  server.child.kill('SIGTERM');
+  await new Promise((r) => (server.child.exitCode !== null ? r() : server.child.on('exit', r)));
+}
+
+function median(xs) {
+  return [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+}
+
+/**
+ * The STEP import: file -> Turtle over HTTP (POST /import/step, the warm worker of kb-server.jar)
+ * for the as1-tu-203-like part (160 faces, 70 B-splines) and planar parts of 501 to 4,001 faces,
+ * each converted 5 times (median, min-max); the baseline is the same 160-face file converted by a
+ * fresh command-line process (`python -m step_import`, what the import costs without a warm worker).
+ */
+async function stepImport() {
+  const env = ensureStepImportEnv();
+  if (!env.ok) process.exit(1);
+  const work = mkdtempSync(join(tmpdir(), 'kb-bench-step-'));
+  try {
+    console.log('\n== STEP import: making the benchmark parts with OpenCascade (step_import.samples --bench)…');
+    run(env.python, ['-m', 'step_import.samples', '--bench', work], stepImportDir);
+    const files = readdirSync(work).filter((f) => f.endsWith('.step'))
+      .sort((a, b) => Number(a.match(/(\d+)\.step$/)[1]) - Number(b.match(/(\d+)\.step$/)[1]));
+    const mixed = join(work, 'bench-bsplines-160.step');
+    const cold = [];
+    for (let i = 0; i < 3; i++) {
+      const t = performance.now();
+      const r = spawnSync(env.python, ['-m', 'step_import', mixed], { cwd: stepImportDir, stdio: ['ignore', 'ignore', 'pipe'] });
+      if (r.status !== 0) throw new Error(`python -m step_import failed: ${r.stderr}`);
+      cold.push((performance.now() - t) / 1000);
+    }
+    const server = await startServer(work, { WARM_UP: 'off', STEP_IMPORT: 'on' }, /STEP import ready/);
+    const rows = [];
+    try {
+      for (const file of files) {
+        const body = readFileSync(join(work, file));
+        const times = [];
+        const inWorker = [];
+        const phases = [];
+        let size = 0;
+        for (let i = 0; i < 5; i++) {
+          const t = performance.now();
+          const r = await fetch(`${server.url}/import/step`, { method: 'POST', headers: { 'Content-Type': 'model/step' }, body });
+          const text = await r.text();
+          if (!r.ok) throw new Error(`${file}: HTTP ${r.status} ${text}`);
+          times.push((performance.now() - t) / 1000);
+          inWorker.push(Number(r.headers.get('X-Import-Seconds')));
+          phases.push(Object.fromEntries((r.headers.get('Server-Timing') ?? '').split(', ')
+            .map((p) => p.split(';dur=')).map(([k, v]) => [k, Number(v) / 1000])));
+          size = text.length;
+        }
+        const faces = file === 'bench-bsplines-160.step' ? 160 : Number(file.match(/(\d+)\.step$/)[1]);
+        rows.push({ file, faces, times, inWorker, phases, size, stepBytes: body.length });
+      }
+    } finally {
+      await stopServer(server);
+    }
+    console.log('== STEP import over HTTP (POST /import/step, warm worker of kb-server.jar), 5 runs each');
+    for (const r of rows) {
+      const target = r.file === 'bench-bsplines-160.step' ? ' [target <= 2 s]' : r.faces === 2001 ? ' [target <= 10 s]' : '';
+      console.log(`  ${r.file}: ${r.faces} faces, STEP ${(r.stepBytes / 1e6).toFixed(1)} MB -> Turtle ${(r.size / 1e6).toFixed(1)} MB: `
+        + `median ${median(r.times).toFixed(2)} s (${Math.min(...r.times).toFixed(2)}-${Math.max(...r.times).toFixed(2)}), `
+        + `of which converting ${median(r.inWorker).toFixed(2)} s (${['read', 'mesh', 'write']
+          .map((k) => `${k} ${median(r.phases.map((p) => p[k])).toFixed(2)}`).join(', ')})${target}`);
+    }
+    const m = rows.find((r) => r.file === 'bench-bsplines-160.step');
+    console.log(`  baseline: the 160-face file by a fresh command-line process (python -m step_import): median `
+      + `${median(cold).toFixed(2)} s (${cold.map((x) => x.toFixed(2)).join(', ')}); warm worker ${(median(cold) / median(m.times)).toFixed(1)}x faster`);
+    const series = rows.filter((r) => r.file.startsWith('bench-faces-'));
+    for (let i = 1; i < series.length; i++) {
+      const a = series[i - 1], b = series[i];
+      const phase = (r, k) => median(r.phases.map((p) => p[k]));
+      console.log(`  growth ${a.faces} -> ${b.faces} faces (x${(b.faces / a.faces).toFixed(1)}): time x${(median(b.times) / median(a.times)).toFixed(2)}`
+        + ` (read x${(phase(b, 'read') / phase(a, 'read')).toFixed(2)}, mesh + write x${((phase(b, 'mesh') + phase(b, 'write')) / (phase(a, 'mesh') + phase(a, 'write'))).toFixed(2)})`);
+    }
+  } finally {
     rmSync(work, { recursive: true, force: true });
   }
 }

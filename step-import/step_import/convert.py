@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 import re
+import time
 import unicodedata
 from dataclasses import dataclass, field
 
@@ -65,6 +66,7 @@ class Result:
     parts: list[PartSummary]
     warnings: list[str] = field(default_factory=list)
     assembly: str | None = None
+    timings: dict[str, float] = field(default_factory=dict)  # seconds: read (STEP into shapes), mesh, write
 
 
 @dataclass
@@ -192,7 +194,9 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
     options = options or Options()
     options.check()
     name = (name or "").strip() or None
+    started = time.perf_counter()
     content = reading.read(data)
+    read_seconds = time.perf_counter() - started
     warnings: list[str] = []
     parts = [p for product in content.products for p in _parts_of(product, warnings)]
     if not parts:
@@ -242,7 +246,11 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
         assembly_iri = _write_assembly(out, content, parts, locals_[-1], assembly_label, counters)
     for w in warnings:
         out.comment("warning: " + w)
-    return Result(out.render(), namespace, summaries, warnings, assembly_iri)
+    turtle = out.render()
+    mesh_seconds = sum(s.stats.mesh_seconds for s in summaries)
+    total = time.perf_counter() - started
+    timings = {"read": read_seconds, "mesh": mesh_seconds, "write": total - read_seconds - mesh_seconds}
+    return Result(turtle, namespace, summaries, warnings, assembly_iri, timings)
 
 
 def _write_assembly(out, content, parts, local, label, counters) -> str:

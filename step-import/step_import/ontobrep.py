@@ -10,6 +10,7 @@ deleting one part (sparql/parts/delete.ru) leaves the others whole.
 """
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 
 from OCP.BRep import BRep_Tool
@@ -59,6 +60,7 @@ class PartStats:
     recognised: int = 0        # free-form faces written as analytic surfaces
     triangles: int = 0
     untriangulated: list[str] = field(default_factory=list)
+    mesh_seconds: float = 0.0  # BRepMesh's share of writing the part
 
 
 def mesh_parameters(linear: float, angular: float, parallel: bool) -> IMeshTools_Parameters:
@@ -141,7 +143,9 @@ class PartWriter:
         ``closed`` is False) as the compound ``compound``."""
         flipped = closed and is_inside_out(solid)
         BRepTools.Clean_s(solid)  # a mesh carried by the file would not follow our deflection
+        started = time.perf_counter()
         BRepMesh_IncrementalMesh(solid, mesh_parameters(self.linear, self.angular, self.parallel))
+        self.stats.mesh_seconds = time.perf_counter() - started
 
         shells = shape_map(solid, S.TopAbs_SHELL)
         faces = shape_map(solid, S.TopAbs_FACE)

@@ -6,7 +6,7 @@ The geometry is given here in millimetres with round numbers, so that tests can 
 what the importer must find by hand (face counts, radii, areas, conditions).
 
 ``python -m step_import.samples OUTDIR`` writes every test part to OUTDIR (the kb-plugin
-tests do this before they send the files to the server).
+tests do this before they send the files to the server); ``--bench OUTDIR`` the benchmark's.
 """
 from __future__ import annotations
 
@@ -327,12 +327,28 @@ TEST_PARTS = {
 }
 
 
+# the benchmark's parts (scripts/bench.mjs --step): the as1-tu-203-like part and a series of
+# planar parts of growing face count (5 faces per pocket + 6)
+BENCH_PARTS = {
+    "bench-bsplines-160.step": bench_mixed,
+    "bench-faces-501.step": lambda: bench_faces(99),
+    "bench-faces-1001.step": lambda: bench_faces(199),
+    "bench-faces-2001.step": lambda: bench_faces(399),
+    "bench-faces-4001.step": lambda: bench_faces(799),
+}
+
+
 def main(argv: list[str]) -> int:
+    parts = TEST_PARTS
+    if argv[:1] == ["--bench"]:
+        parts, argv = BENCH_PARTS, argv[1:]
     if len(argv) != 1:
-        print("usage: python -m step_import.samples OUTDIR", file=sys.stderr)
+        print("usage: python -m step_import.samples [--bench] OUTDIR", file=sys.stderr)
         return 2
+    from .quiet import claim_stdout
+    claim_stdout()
     os.makedirs(argv[0], exist_ok=True)
-    for name, make in TEST_PARTS.items():
+    for name, make in parts.items():
         with open(os.path.join(argv[0], name), "wb") as f:
             f.write(make())
     return 0

@@ -6,7 +6,8 @@ its conversion. The protocol, one request at a time, on standard input and outpu
   request:  one JSON line {"length": N, "name": "…", "relativeDeflection": r, "angularDeflection": a}
             then N bytes of STEP
   answer:   one JSON line {"ok": true, "length": M, "warnings": [...], "namespace": "…",
-            "parts": [{"iri", "label", "faces"}], "seconds": s} then M bytes of UTF-8 Turtle,
+            "parts": [{"iri", "label", "faces"}], "seconds": s, "timings": {"read", "mesh", "write"}}
+            then M bytes of UTF-8 Turtle,
             or {"ok": false, "kind": "input"|"internal", "error": "…"} (input: the file is refused)
 
 The first line the worker writes is {"ready": true} once it has converted a small part of
@@ -72,6 +73,7 @@ def serve(inp, out) -> None:
             "ok": True, "length": len(body), "warnings": result.warnings, "namespace": result.namespace,
             "parts": [{"iri": p.iri, "label": p.label, "faces": p.stats.faces} for p in result.parts],
             "seconds": round(time.perf_counter() - started, 3),
+            "timings": {k: round(v, 3) for k, v in result.timings.items()},
         }, body)
 
 

@@ -20,7 +20,8 @@ import java.util.concurrent.TimeUnit;
  * {@code angularDeflection} (radians, default 0.1). Answer headers: {@code X-Import-Warnings}
  * (a JSON array of sentences, ASCII, e.g. faces OpenCascade could not triangulate),
  * {@code X-Import-Namespace} (the namespace of every IRI the file got: the same file always
- * gets the same one) and {@code X-Import-Parts} (how many parts). Limits: the server's body limit
+ * gets the same one), {@code X-Import-Parts} (how many parts), {@code X-Import-Seconds} (the
+ * conversion's own time in the worker) and {@code Server-Timing} (its phases: read, mesh, write). Limits: the server's body limit
  * (413) and time limit (503, the converter is stopped); a file the converter refuses is a 400.
  */
 final class StepImportHandler implements AutoCloseable {
@@ -63,7 +64,12 @@ final class StepImportHandler implements AutoCloseable {
         headers.set("X-Import-Warnings", ASCII_JSON.writeValueAsString(result.warnings()));
         headers.set("X-Import-Namespace", result.namespace());
         headers.set("X-Import-Parts", Integer.toString(result.parts()));
-        headers.set("Access-Control-Expose-Headers", "X-Import-Warnings, X-Import-Namespace, X-Import-Parts");
+        headers.set("X-Import-Seconds", String.format(java.util.Locale.ROOT, "%.3f", result.seconds()));
+        // the conversion's phases, in the standard header browsers' developer tools show
+        headers.set("Server-Timing", result.timings().entrySet().stream()
+                .map(e -> String.format(java.util.Locale.ROOT, "%s;dur=%.0f", e.getKey(), e.getValue() * 1000))
+                .collect(java.util.stream.Collectors.joining(", ")));
+        headers.set("Access-Control-Expose-Headers", "X-Import-Warnings, X-Import-Namespace, X-Import-Parts, X-Import-Seconds, Server-Timing");
         Exchanges.send(ex, 200, "text/turtle; charset=UTF-8", result.turtle());
     }
 

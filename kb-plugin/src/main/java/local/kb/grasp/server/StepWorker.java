@@ -15,7 +15,9 @@ import java.nio.file.Files;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
@@ -46,7 +48,8 @@ final class StepWorker implements AutoCloseable {
     private static final long START_SECONDS = 120;
 
     /** A finished conversion: the Turtle and what the worker says about it. */
-    record Conversion(byte[] turtle, List<String> warnings, String namespace, int parts, double seconds) {}
+    record Conversion(byte[] turtle, List<String> warnings, String namespace, int parts, double seconds,
+                      Map<String, Double> timings) {}
 
     private final StepImportConfig config;
     private final ReentrantLock lock = new ReentrantLock(true);
@@ -268,8 +271,10 @@ final class StepWorker implements AutoCloseable {
             }
             List<String> warnings = new ArrayList<>();
             header.path("warnings").forEach(w -> warnings.add(w.asText()));
+            Map<String, Double> timings = new LinkedHashMap<>();
+            header.path("timings").fields().forEachRemaining(e -> timings.put(e.getKey(), e.getValue().asDouble()));
             return new Conversion(body, warnings, header.path("namespace").asText(""), header.path("parts").size(),
-                    header.path("seconds").asDouble());
+                    header.path("seconds").asDouble(), timings);
         }
     }
 
