@@ -119,8 +119,9 @@ function median(xs) {
 
 /**
  * The STEP import: file -> Turtle over HTTP (POST /import/step, the warm worker of kb-server.jar)
- * for the as1-tu-203-like part (160 faces, 70 B-splines) and planar parts of 501 to 4,001 faces,
- * each converted 5 times (median, min-max); the baseline is the same 160-face file converted by a
+ * for the as1-tu-203-like part (160 faces, 70 B-splines), planar parts of 501 to 4,001 faces (one
+ * plate whose top face carries every pocket as a hole) and of 2,014 and 4,028 faces (19 and 38
+ * plates of 20 pockets: no face with many holes), each converted 5 times (median, min-max); the baseline is the same 160-face file converted by a
  * fresh command-line process (`python -m step_import`, what the import costs without a warm worker).
  */
 async function stepImport() {
@@ -177,11 +178,14 @@ async function stepImport() {
     const m = rows.find((r) => r.file === 'bench-bsplines-160.step');
     console.log(`  baseline: the 160-face file by a fresh command-line process (python -m step_import): median `
       + `${median(cold).toFixed(2)} s (${cold.map((x) => x.toFixed(2)).join(', ')}); warm worker ${(median(cold) / median(m.times)).toFixed(1)}x faster`);
-    const series = rows.filter((r) => r.file.startsWith('bench-faces-'));
-    for (let i = 1; i < series.length; i++) {
-      const a = series[i - 1], b = series[i];
+    const pairs = [];
+    for (const prefix of ['bench-faces-', 'bench-spread-']) {
+      const series = rows.filter((r) => r.file.startsWith(prefix));
+      for (let i = 1; i < series.length; i++) pairs.push([series[i - 1], series[i]]);
+    }
+    for (const [a, b] of pairs) {
       const phase = (r, k) => median(r.phases.map((p) => p[k]));
-      console.log(`  growth ${a.faces} -> ${b.faces} faces (x${(b.faces / a.faces).toFixed(1)}): time x${(median(b.times) / median(a.times)).toFixed(2)}`
+      console.log(`  growth ${a.file.replace(/-\d+\.step$/, '')} ${a.faces} -> ${b.faces} faces (x${(b.faces / a.faces).toFixed(1)}): time x${(median(b.times) / median(a.times)).toFixed(2)}`
         + ` (read x${(phase(b, 'read') / phase(a, 'read')).toFixed(2)}, mesh + write x${((phase(b, 'mesh') + phase(b, 'write')) / (phase(a, 'mesh') + phase(a, 'write'))).toFixed(2)})`);
     }
   } finally {

@@ -19,8 +19,7 @@ from OCP.APIHeaderSection import APIHeaderSection_MakeHeader
 from OCP.BRep import BRep_Builder
 from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
 from OCP.BRepBuilderAPI import (BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakePolygon,
-                                BRepBuilderAPI_MakeSolid, BRepBuilderAPI_MakeWire, BRepBuilderAPI_NurbsConvert,
-                                BRepBuilderAPI_Sewing)
+                                BRepBuilderAPI_MakeWire, BRepBuilderAPI_NurbsConvert, BRepBuilderAPI_Transform)
 from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCone, BRepPrimAPI_MakeCylinder, BRepPrimAPI_MakePrism
 from OCP.Interface import Interface_Static
 from OCP.STEPCAFControl import STEPCAFControl_Writer
@@ -226,12 +225,11 @@ def sliver_surface_model() -> bytes:
 
 
 # ---------------------------------------------------------------------------- benchmark parts
-def bench_mixed_shape(bspline_faces: int = 70):
-    """About 160 faces, ``bspline_faces`` of them written as B-splines (like the CAx-IF part
-    as1-tu-203: plates and brackets with analytic faces, round parts exported as B-splines).
-    A compound of a plate with 24 holes (6 + 24 = 30 faces), 5 slotted blocks (6 + 5 = 11
-    faces each: 55) and 25 B-spline cylinders with a bore (4 faces each: 100, of which 70
-    are B-splines when bspline_faces = 70 ... see bench_counts())."""
+def bench_mixed_shape():
+    """160 faces, 70 of them written as B-splines (like the CAx-IF part as1-tu-203: plates and
+    brackets, round parts exported as B-splines): a compound of a plate with 24 holes (30
+    analytic faces), 5 slotted blocks (10 faces each, all B-splines: 50) and 20 tubes (4 faces
+    each: 5 tubes as B-splines, 20 faces, and 15 analytic, 60)."""
     builder = BRep_Builder()
     compound = TopoDS_Compound()
     builder.MakeCompound(compound)
@@ -239,39 +237,17 @@ def bench_mixed_shape(bspline_faces: int = 70):
     holes = [_cylinder_z(20 + 40 * (k % 6), 15 + 23 * (k // 6), -2, 4, 14) for k in range(24)]
     builder.Add(compound, _cut(plate, *holes))
     for k in range(5):
-        body = _box(10 + 45 * k, 0, 20, 30, 20, 20)
-        slot = _box(20 + 45 * k, -5, 30, 10, 30, 20)
-        builder.Add(compound, _cut(body, slot))
-    remaining = bspline_faces
-    for k in range(25):
+        block = _cut(_box(10 + 45 * k, 0, 20, 30, 20, 20), _box(20 + 45 * k, -5, 30, 10, 30, 20))
+        builder.Add(compound, BRepBuilderAPI_NurbsConvert(block, True).Shape())
+    for k in range(20):
         x, y = 15 + 45 * (k % 5), 40 + 12 * (k // 5)
         tube = _cut(_cylinder_z(x, y, 50, 5, 15), _cylinder_z(x, y, 45, 2, 25))
-        if remaining >= 4:
-            tube = BRepBuilderAPI_NurbsConvert(tube, True).Shape()
-            remaining -= 4
-        elif remaining > 0:
-            tube = _nurbs_some_faces(tube, remaining)
-            remaining = 0
-        builder.Add(compound, tube)
+        builder.Add(compound, BRepBuilderAPI_NurbsConvert(tube, True).Shape() if k < 5 else tube)
     return compound
 
 
-def _nurbs_some_faces(shape, n):
-    """The shape with only its first n faces converted to B-splines (sewn back into a shell)."""
-    sewing = BRepBuilderAPI_Sewing(1e-6)
-    explorer = TopExp_Explorer(shape, TopAbs_ShapeEnum.TopAbs_FACE)
-    k = 0
-    while explorer.More():
-        face = explorer.Current()
-        sewing.Add(BRepBuilderAPI_NurbsConvert(face, True).Shape() if k < n else face)
-        k += 1
-        explorer.Next()
-    sewing.Perform()
-    return BRepBuilderAPI_MakeSolid(TopoDS.Shell(sewing.SewedShape())).Solid()
-
-
 def bench_mixed() -> bytes:
-    return write_step([("Mixed bench part", bench_mixed_shape())])
+    return write_step([("Bench part with B-splines", bench_mixed_shape())])
 
 
 def bench_faces_shape(pockets: int):
@@ -291,6 +267,20 @@ def bench_faces_shape(pockets: int):
 
 def bench_faces(pockets: int) -> bytes:
     return write_step([(f"Plate with {pockets} pockets", bench_faces_shape(pockets))])
+
+
+def bench_spread(plates: int, pockets: int = 20) -> bytes:
+    """``plates`` copies (stacked 20 mm apart, each its own solid) of the plate with ``pockets``
+    pockets: the same face count as one big plate, but no face with hundreds of holes."""
+    builder = BRep_Builder()
+    compound = TopoDS_Compound()
+    builder.MakeCompound(compound)
+    one = bench_faces_shape(pockets)
+    for k in range(plates):
+        t = gp_Trsf()
+        t.SetTranslation(gp_Vec(0, 0, 20 * k))
+        builder.Add(compound, BRepBuilderAPI_Transform(one, t, True).Shape())
+    return write_step([(f"{plates} plates with {pockets} pockets", compound)])
 
 
 # ---------------------------------------------------------------------------- the demo part
@@ -335,6 +325,8 @@ BENCH_PARTS = {
     "bench-faces-1001.step": lambda: bench_faces(199),
     "bench-faces-2001.step": lambda: bench_faces(399),
     "bench-faces-4001.step": lambda: bench_faces(799),
+    "bench-spread-2014.step": lambda: bench_spread(19),
+    "bench-spread-4028.step": lambda: bench_spread(38),
 }
 
 

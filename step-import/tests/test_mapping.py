@@ -257,3 +257,15 @@ def test_every_individual_has_one_type_and_no_reference_dangles(converted):
                                                                                "http://kb.local/rest/kb/smerobotics.owl#",
                                                                                "http://kb.local/rest/kb/swdl.owl#")):
                 assert o in subjects, (s, p, o)
+
+
+def test_the_benchmark_part_has_160_faces_70_of_them_bsplines():
+    """What docs/benchmarks.md says of the as1-tu-203-like part, from the STEP text and the import."""
+    from step_import import convert, samples
+    step = samples.bench_mixed()
+    text = step.decode()
+    assert text.count("ADVANCED_FACE(") == 160
+    assert text.count("B_SPLINE_SURFACE_WITH_KNOTS(") == 70
+    result = convert(step)
+    assert sum(p.stats.faces for p in result.parts) == 160
+    assert sum(p.stats.recognised for p in result.parts) == 70  # every B-spline there is a plane or a cylinder
