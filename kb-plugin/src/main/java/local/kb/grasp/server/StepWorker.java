@@ -224,7 +224,7 @@ final class StepWorker implements AutoCloseable {
         Process p = process;
         process = null;
         if (p == null) return;
-        if (p.isAlive()) LOG.warning("stopping the STEP converter (pid " + p.pid() + "): " + why);
+        if (p.isAlive() && !closed) LOG.warning("stopping the STEP converter (pid " + p.pid() + "): " + why);
         p.descendants().forEach(ProcessHandle::destroyForcibly);
         p.destroyForcibly();
         try {
