@@ -30,6 +30,9 @@ export async function benchStore({ root, prismFile }) {
   let log = '';
   child.stdout.on('data', (d) => (log += d));
   child.stderr.on('data', (d) => (log += d));
+  process.on('exit', () => {
+    if (process.exitCode) console.error(`server log (last lines):\n${log.split('\n').slice(-80).join('\n')}`);
+  });
   const kb = `http://127.0.0.1:${port}/repositories/kb`;
   const update = (text) => post(`${kb}/statements?infer=false`, 'application/sparql-update', text);
   const query = (text) => post(kb, 'application/sparql-query', text, 'text/csv');
@@ -126,6 +129,9 @@ export async function benchStore({ root, prismFile }) {
     console.log(`  same, with 20 concurrent readers (${reads} reads): clear a noGrasp flag ${f(loaded.clearNoGrasp)}, delete a part ${f(loaded.deletePart)}`);
     console.log(`  GUI upload of the 3,000-face prism: ${f(gui)} (upload ${f(steps.upload)}, check ${f(steps.check)}, accept ${f(steps.accept)}); `
       + `a plain upload of the same file ${f(plain)} (${(gui / plain).toFixed(2)}x) [target <= 15 s]; its delete ${f(prismDelete)}`);
+  } catch (e) {
+    console.error(`server log (last lines):\n${log.split('\n').slice(-60).join('\n')}`);
+    throw e;
   } finally {
     child.kill('SIGTERM');
     await new Promise((r) => (child.exitCode !== null ? r() : child.on('exit', r)));

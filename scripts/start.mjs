@@ -5,6 +5,7 @@ import { spawn } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { root, jar, newest, run, ensureServerJar } from './server-jar.mjs';
+import { ensureStepImportEnv } from './step-import-env.mjs';
 
 // 1. The knowledge base server jar.
 ensureServerJar();
@@ -35,7 +36,10 @@ if (existsSync(frontendPkg)) {
 }
 // ---- END FRONTEND BUILD HOOK ----
 
-// 3. Run the server; Ctrl-C reaches it (its shutdown hook stops HTTP and the store cleanly).
+// 3. The STEP importer's Python environment (POST /import/step); without it the rest still runs.
+if (!ensureStepImportEnv().ok) console.error('Starting without the STEP import (POST /import/step answers 503).');
+
+// 4. Run the server; Ctrl-C reaches it (its shutdown hook stops HTTP and the store cleanly).
 const child = spawn('java', ['-jar', jar], { cwd: root, stdio: 'inherit', env: process.env });
 child.on('error', (e) => {
   console.error(`Cannot start java: ${e.message}`);
