@@ -1,8 +1,9 @@
 # Deletes a part with everything it owns: its geometric conditions, every node of its
 # OntoBREP shape (compound, solids, shells, faces, wires, edges, vertices, points,
 # surfaces, curves, directions, triangulations, triangles) with all their statements and
-# the statements that point at them, the header of the file it came from, and the object's own
-# statements: afterwards nothing in the part's namespace remains.
+# the statements that point at them, the header of the file it came from, its placements in an
+# assembly, and the object's own statements: afterwards nothing in the part's namespace remains
+# (nothing at all once the last part of an imported assembly file is deleted).
 # A client fills EVERY `VALUES ?object { }` block with the part's IRI; unchanged (empty
 # VALUES) it deletes nothing.
 PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#>
@@ -10,6 +11,7 @@ PREFIX owl: <http://www.w3.org/2002/07/owl#>
 PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
 PREFIX grasp: <http://kb.local/rest/kb/bd-thesis-dev.owl#>
 PREFIX smerobotics: <http://kb.local/rest/kb/smerobotics.owl#>
+PREFIX swdl: <http://kb.local/rest/kb/swdl.owl#>
 
 # 1. the geometric conditions that contain its faces
 DELETE { ?condition ?p ?o }
@@ -53,7 +55,28 @@ WHERE {
   { ?node ?p ?o } UNION { ?s ?q ?node }
 } ;
 
-# 4. the object itself
+# 4. its placements in assemblies (a STEP import's smerobotics:PartOccurrence, each with its
+#    swdl:transformation), and first an assembly that holds no other part, which would be left empty
+DELETE { ?assembly ?p ?o }
+WHERE {
+  VALUES ?object { }
+  ?assembly smerobotics:hasOccurrence/smerobotics:occurrenceOf ?object .
+  FILTER NOT EXISTS {
+    ?assembly smerobotics:hasOccurrence/smerobotics:occurrenceOf ?other .
+    FILTER (?other != ?object)
+  }
+  ?assembly ?p ?o .
+} ;
+DELETE { ?occurrence ?p ?o . ?transformation ?tp ?to . ?assembly smerobotics:hasOccurrence ?occurrence }
+WHERE {
+  VALUES ?object { }
+  ?occurrence smerobotics:occurrenceOf ?object ;
+    ?p ?o .
+  OPTIONAL { ?occurrence swdl:transformation ?transformation . ?transformation ?tp ?to }
+  OPTIONAL { ?assembly smerobotics:hasOccurrence ?occurrence }
+} ;
+
+# 5. the object itself
 DELETE { ?object ?p ?o }
 WHERE {
   VALUES ?object { }

@@ -270,6 +270,37 @@ class StepImportEndpointTest {
                 c("PlanarFaceOutwards", 25 * PI), c("PlanarFaceOutwards", 25 * PI)), conditions(pin));
     }
 
+    /** Deleting the parts of an imported assembly one by one: each takes its placements; the last leaves nothing of the file. */
+    @Test
+    void deletingTheImportedPartsLeavesNothingOfTheFile() throws Exception {
+        Map<String, String> objects = importAndUpload("assembly.step", "?name=" + ServerFixture.enc("Fixture to delete"));
+        String base = objects.values().stream().filter(o -> o.endsWith("#Base")).findFirst().orElseThrow();
+        String pin = objects.values().stream().filter(o -> o.endsWith("#Pin")).findFirst().orElseThrow();
+        String namespace = base.substring(0, base.indexOf('#'));
+        for (String part : List.of(base, pin)) {
+            annotate(part);
+        }
+        assertEquals(204, f.update(SparqlFiles.fillValues(FILES.read("annotation/no-grasp.ru"), "(?face ?noGrasp)",
+                List.of("(<" + namespace + "#Face1> true)"))).statusCode());
+        delete(base);
+        String smerobotics = "PREFIX smerobotics: <http://kb.local/rest/kb/smerobotics.owl#> ";
+        assertEquals(List.of("2"), column(select(smerobotics + "SELECT (COUNT(?o) AS ?n) WHERE { ?a a smerobotics:Assembly ; "
+                + "smerobotics:hasOccurrence ?o . ?o smerobotics:occurrenceOf <" + pin + "> FILTER STRSTARTS(STR(?a), \"" + namespace
+                + "\") }"), "n"), "the assembly keeps the pin's two placements");
+        assertEquals(List.of("0"), column(select("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p <" + base + "> }"), "n"));
+        delete(pin);
+        assertEquals(List.of("0"), column(select("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o FILTER (STRSTARTS(STR(?s), \"" + namespace
+                + "\") || (isIRI(?o) && STRSTARTS(STR(?o), \"" + namespace + "\"))) }"), "n"), "nothing of the imported file remains");
+    }
+
+    private static void delete(String object) throws Exception {
+        assertEquals(204, f.update(SparqlFiles.fillValues(FILES.read("parts/delete.ru"), "?object", List.of("<" + object + ">"))).statusCode());
+    }
+
+    private static List<String> column(List<BindingSet> rows, String name) {
+        return rows.stream().map(b -> b.getValue(name).stringValue()).toList();
+    }
+
     /** The demo part from STEP (ontologies/parts/pillow-block.ttl, docs/demo-parts.md), as the server loaded it. */
     @Test
     void demoPillowBlock() throws Exception {

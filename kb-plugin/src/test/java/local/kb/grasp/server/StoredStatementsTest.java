@@ -91,21 +91,28 @@ class StoredStatementsTest {
 
     @Test
     void deletingEachDemoPartLeavesNothingOfItAndTakesNothingElse() throws Exception {
-        Map<String, String> parts = Map.of("CubeBlock", "cube-block", "CylinderBasic", "cylinder-basic", "GraspDevObj", "grasp-dev-obj",
-                "BearingRing", "bearing-ring", "SlottedBlock", "slotted-block", "FlangedShaft", "flanged-shaft");
-        for (String name : parts.keySet()) {
-            annotate(GRASP + name);
+        // object IRI -> the namespace of its file (the pillow block comes from the STEP import)
+        Map<String, String> parts = new java.util.TreeMap<>();
+        for (String[] p : List.of(new String[] {"CubeBlock", "cube-block"}, new String[] {"CylinderBasic", "cylinder-basic"},
+                new String[] {"GraspDevObj", "grasp-dev-obj"}, new String[] {"BearingRing", "bearing-ring"},
+                new String[] {"SlottedBlock", "slotted-block"}, new String[] {"FlangedShaft", "flanged-shaft"})) {
+            parts.put(GRASP + p[0], CAD + p[1] + ".owl");
+        }
+        String pillow = CAD + "pillow-block-11678baf6cd37bda.owl";
+        parts.put(pillow + "#PillowBlock", pillow);
+        for (String object : parts.keySet()) {
+            annotate(object);
         }
         assertEquals(204, f.update(SparqlFiles.fillValues(FILES.read("annotation/no-grasp.ru"), "(?face ?noGrasp)",
                 List.of("(<" + CAD + "cube-block.owl#Face1> true)"))).statusCode());
         for (Map.Entry<String, String> part : parts.entrySet()) {
-            String prefix = CAD + part.getValue() + ".owl";
+            String prefix = part.getValue();
             long size = f.size();
             assertEquals(size, count("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }"), "size = COUNT(*)");
-            long owned = mentioningEither(prefix, GRASP + part.getKey());
-            delete(GRASP + part.getKey());
+            long owned = mentioningEither(prefix, part.getKey());
+            delete(part.getKey());
             assertEquals(0, mentioning(prefix), part.getKey() + ": nothing in its namespace remains");
-            assertEquals(0, mentioningObject(GRASP + part.getKey()), part.getKey() + ": nothing names it");
+            assertEquals(0, mentioningObject(part.getKey()), part.getKey() + ": nothing names it");
             assertEquals(size - owned, count("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }"), part.getKey() + ": exactly its own statements went (COUNT)");
             assertEquals(size - owned, f.size(), part.getKey() + ": exactly its own statements went (size)");
         }
