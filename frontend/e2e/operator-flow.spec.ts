@@ -1,29 +1,30 @@
 import { Page, expect, test } from '@playwright/test';
+import { expectAccessible } from './a11y';
 import { boxTurtle } from './parts';
 import { pixelStats } from './pixels';
+import { SCHUNK, addBox, annotate, boxFaces, deletePart, setNoGrasp } from './store';
 
 const base = () => process.env['E2E_BASE_URL']!;
-const CUBE = 'http://kb.local/rest/kb/bd-thesis-dev.owl#CubeBlock';
-const SCHUNK = 'http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox';
 const shots = 'test-results/screenshots';
 
-test.describe.configure({ mode: 'serial' });
-
-async function rendered(page: Page) {
+export async function rendered(page: Page) {
   await expect(page.locator('app-part-viewer .viewer[data-rendered=true]')).toBeVisible();
   await page.waitForTimeout(300);
 }
 
-test('operator flow: pick CubeBlock, mark a face noGrasp, annotate, plan with the Schunk gripper', async ({ page }) => {
+test('operator flow: pick a cube, mark a face noGrasp, annotate, plan with the Schunk gripper', async ({ page }) => {
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
+  // its own 50 mm cube, fresh: the demo CubeBlock's geometry, no flags, no conditions
+  const cube = await addBox('E2EFlowCube', 'E2E flow cube', [50, 50, 50]);
 
   await page.goto(base() + '/');
   const rows = page.locator('[data-testid=parts-table] tbody tr[data-part]');
-  await expect(rows).toHaveCount(6);
-  await page.getByRole('searchbox', { name: 'Search parts by name' }).fill('cube');
+  await expect(rows.first()).toBeVisible();
+  await expectAccessible(page, 'the part list');
+  await page.getByRole('searchbox', { name: 'Search parts by name' }).fill('flow cube');
   await expect(rows).toHaveCount(1);
-  await expect(rows.first()).toContainText('Cube block');
+  await expect(rows.first()).toContainText('E2E flow cube');
   await expect(rows.first()).toContainText('6');
   await page.screenshot({ path: `${shots}/1-parts.png` });
   await rows.first().getByRole('link', { name: 'Annotate' }).click();
@@ -37,7 +38,7 @@ test('operator flow: pick CubeBlock, mark a face noGrasp, annotate, plan with th
   const box = (await canvas.boundingBox())!;
   // hovering names the face under the cursor; the upper middle of the view is the top face (z = 50)
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.3);
-  await expect(page.locator('.hover-name strong')).toHaveText(/^Face\d$/);
+  await expect(page.locator('.hover-name strong')).toHaveText(/^Face \d$/);
   const hoveredFace = (await page.locator('.hover-name strong').textContent())!;
   await page.mouse.click(box.x + box.width * 0.5, box.y + box.height * 0.3);
   const chips = page.locator('[data-testid=nograsp-list] button');
@@ -52,6 +53,7 @@ test('operator flow: pick CubeBlock, mark a face noGrasp, annotate, plan with th
   const marked = await pixelStats(page, canvas);
   expect(marked.red).toBeGreaterThan(500);
   await page.screenshot({ path: `${shots}/3-annotator-nograsp.png` });
+  await expectAccessible(page, 'the Annotator, step 1 with a noGrasp face');
   await page.getByRole('button', { name: 'Apply no-grasp annotations' }).click();
 
   // step 2: the conditions by category, counted by hand for a cube
@@ -72,6 +74,7 @@ test('operator flow: pick CubeBlock, mark a face noGrasp, annotate, plan with th
   await expect(pairs.first()).toContainText('overlapping area 2500 mm²');
   await pairs.nth(1).hover();
   await page.screenshot({ path: `${shots}/4-annotator-conditions.png` });
+  await expectAccessible(page, 'the Annotator, step 2');
   expect((await pixelStats(page, canvas)).variance).toBeGreaterThan(50);
 
   // the planner
@@ -93,14 +96,16 @@ test('operator flow: pick CubeBlock, mark a face noGrasp, annotate, plan with th
   expect(plannerPixels.variance).toBeGreaterThan(50);
   expect(plannerPixels.orange).toBeGreaterThan(800);
   await page.screenshot({ path: `${shots}/5-planner.png` });
+  await expectAccessible(page, 'the Grasp Planner by category');
 
   // by feasibility score, invalid matches with their reasons
   await page.getByRole('button', { name: 'By feasibility score' }).click();
   await expect(page.getByTestId('by-score').getByTestId('match')).toHaveCount(2);
   await page.getByLabel('Show invalid matches').check();
   await expect(page.getByTestId('match')).toHaveCount(3);
-  await expect(page.locator('.reason')).toHaveText([`✗ face ${hoveredFace} is noGrasp`]);
+  await expect(page.locator('.reason')).toHaveText([`✗ ${hoveredFace} is marked noGrasp (must not be touched)`]);
   await page.screenshot({ path: `${shots}/6-planner-by-score.png` });
+  await expectAccessible(page, 'the Grasp Planner by score with invalid matches');
 
   // a deep link reloads to the same state
   const url = page.url();
@@ -119,13 +124,20 @@ test('operator flow: pick CubeBlock, mark a face noGrasp, annotate, plan with th
   await page.screenshot({ path: `${shots}/7-planner-1920.png` });
   expect((await pixelStats(page, canvas)).variance).toBeGreaterThan(50);
   expect(errors).toEqual([]);
+  await deletePart(cube.iri);
 });
 
 test('stored noGrasp flags show when the Annotator opens and can be cleared', async ({ page }) => {
+  // its own state: a cube annotated with its top face noGrasp
+  const cube = await addBox('E2EFlagsCube', 'E2E flags cube', [50, 50, 50]);
+  await setNoGrasp(boxFaces(cube), [cube.face(2)]);
+  await annotate(cube.iri);
   await page.setViewportSize({ width: 1920, height: 1080 });
-  await page.goto(base() + '/parts/' + encodeURIComponent(CUBE) + '/annotate');
+  await page.goto(base() + '/parts/' + encodeURIComponent(cube.iri) + '/annotate');
   await rendered(page);
-  // the flag set by the first test comes from the store (brep/faces.rq ?noGrasp)
+  // annotated: the conditions show at once; the flag comes from the store (brep/faces.rq ?noGrasp)
+  await expect(page.locator('[data-testid=categories]')).toBeVisible();
+  await page.getByRole('button', { name: 'Back to noGrasp faces' }).click();
   const chips = page.locator('[data-testid=nograsp-list] button');
   await expect(chips).toHaveCount(1);
   expect((await pixelStats(page, page.locator('app-part-viewer canvas'))).red).toBeGreaterThan(500);
@@ -138,28 +150,32 @@ test('stored noGrasp flags show when the Annotator opens and can be cleared', as
   await page.getByRole('button', { name: 'Grasp Planner' }).click();
   await page.getByTestId('gripper-select').selectOption(SCHUNK);
   await expect(page.getByTestId('status')).toHaveText('3 valid matches (0 invalid)', { timeout: 60_000 });
+  await deletePart(cube.iri);
 });
 
 test('upload a part, refuse broken and non-OntoBREP files, delete the part', async ({ page }) => {
+  await deletePart('http://kb.local/rest/kb/bd-thesis-dev.owl#E2ETestBox');
   await page.goto(base() + '/parts');
   const rows = page.locator('[data-testid=parts-table] tbody tr[data-part]');
-  await expect(rows).toHaveCount(6);
+  await expect(rows.first()).toBeVisible();
+  const n = await rows.count();
   const input = page.getByTestId('upload-input');
 
   await input.setInputFiles({ name: 'broken.ttl', mimeType: 'text/turtle',
     buffer: Buffer.from('@prefix ex: <http://example.org/> .\nex:a ex:b ex:c .\nex:d ex:e "unterminated .\n') });
   await expect(page.getByTestId('upload-error')).toContainText('broken.ttl');
   await expect(page.getByTestId('upload-error')).toContainText(/line 3/);
-  await expect(rows).toHaveCount(6);
+  await expect(rows).toHaveCount(n);
+  await expectAccessible(page, 'the part list with an upload error');
 
   await input.setInputFiles({ name: 'plain.ttl', mimeType: 'text/turtle',
     buffer: Buffer.from('@prefix ex: <http://example.org/> .\nex:a ex:b ex:c .\n') });
   await expect(page.getByTestId('upload-error')).toContainText('no OntoBREP part');
-  await expect(rows).toHaveCount(6);
+  await expect(rows).toHaveCount(n);
   await page.screenshot({ path: `${shots}/8-upload-error.png` });
 
   await input.setInputFiles({ name: 'e2e-box.ttl', mimeType: 'text/turtle', buffer: Buffer.from(boxTurtle()) });
-  await expect(rows).toHaveCount(7);
+  await expect(rows).toHaveCount(n + 1);
   const row = page.locator('tr[data-part$="#E2ETestBox"]');
   await expect(row).toContainText('E2E test box');
   await expect(row.locator('td').nth(1)).toHaveText('6');
@@ -169,12 +185,13 @@ test('upload a part, refuse broken and non-OntoBREP files, delete the part', asy
   await rendered(page);
   expect((await pixelStats(page, page.locator('app-part-viewer canvas'))).variance).toBeGreaterThan(50);
   await page.goto(base() + '/parts');
-  await expect(rows).toHaveCount(7);
+  await expect(rows).toHaveCount(n + 1);
 
   await row.getByRole('button', { name: 'Delete' }).click();
   await expect(page.getByRole('dialog')).toContainText('Delete E2E test box?');
+  await expectAccessible(page, 'the delete dialog');
   await page.getByRole('button', { name: 'Delete part' }).click();
-  await expect(rows).toHaveCount(6);
+  await expect(rows).toHaveCount(n);
   await expect(page.locator('tr[data-part$="#E2ETestBox"]')).toHaveCount(0);
 });
 
@@ -182,13 +199,13 @@ test('store errors are shown where the user acted, never a blank screen', async 
   await page.goto(base() + '/settings');
   await page.getByLabel(/Store URL/).fill('http://127.0.0.1:9/repositories/kb');
   await page.getByRole('button', { name: 'Save' }).click();
-  await page.getByRole('link', { name: 'Parts' }).click();
+  await page.getByRole('link', { name: 'Parts', exact: true }).click();
   await expect(page.getByRole('alert')).toContainText('unreachable');
   await page.goto(base() + '/settings');
   await page.getByRole('button', { name: 'Use the default' }).click();
-  await page.getByRole('link', { name: 'Parts' }).click();
-  await expect(page.locator('[data-testid=parts-table] tbody tr[data-part]')).toHaveCount(6);
+  await page.getByRole('link', { name: 'Parts', exact: true }).click();
+  await expect(page.locator('[data-testid=parts-table] tbody tr[data-part]').first()).toBeVisible();
   // an unknown part in a deep link
   await page.goto(base() + '/parts/' + encodeURIComponent('http://example.org/none#Nothing') + '/annotate');
-  await expect(page.getByRole('alert')).toContainText('no OntoBREP shape');
+  await expect(page.getByRole('alert')).toContainText('Part not found');
 });

@@ -37,3 +37,40 @@ export async function pixelStats(page: Page, element: Locator, path?: string): P
     return { variance: sum2 / n - mean * mean, orange, red, total: n };
   }, png.toString('base64'));
 }
+
+/** Pixels of the view's own drawing (no overlays), read back from the WebGL canvas (preserveDrawingBuffer). */
+export async function canvasStats(page: Page): Promise<{ edge: number; yellow: number; red: number; orange: number }> {
+  return page.evaluate(() => {
+    const c = document.querySelector('app-part-viewer canvas') as HTMLCanvasElement;
+    const t = document.createElement('canvas');
+    t.width = c.width;
+    t.height = c.height;
+    const ctx = t.getContext('2d')!;
+    ctx.drawImage(c, 0, 0);
+    const d = ctx.getImageData(0, 0, t.width, t.height).data;
+    const ratio = c.width / c.clientWidth;
+    const strip = Math.ceil(3 * ratio), gizmo = Math.ceil(112 * ratio);
+    let edge = 0, yellow = 0, red = 0, orange = 0;
+    for (let y = 0; y < t.height; y++) {
+      for (let x = 0; x < t.width; x++) {
+        const i = (y * t.width + x) * 4;
+        const r = d[i], g = d[i + 1], b = d[i + 2];
+        const background = Math.abs(r - 244) + Math.abs(g - 246) + Math.abs(b - 249) < 24;
+        const onEdge = x < strip || y < strip || x >= t.width - strip || y >= t.height - strip;
+        const inGizmo = x < gizmo && y >= t.height - gizmo;
+        if (onEdge && !inGizmo && !background) edge++;
+        if (r > 150 && g > r * 0.68 && g < r * 0.95 && b < r * 0.55) yellow++;
+        if (r > 110 && g < r * 0.28 && b < r * 0.28) red++;
+        if (r > 120 && r - b > 90 && g > r * 0.3 && g < r * 0.62) orange++;
+      }
+    }
+    return { edge, yellow, red, orange };
+  });
+}
+
+/** The camera position and orbit target the view reports (mm). */
+export async function camera(page: Page): Promise<{ eye: number[]; target: number[] }> {
+  const v = page.locator('app-part-viewer .viewer');
+  const parse = (s: string | null) => (s ?? '').split(' ').map(Number);
+  return { eye: parse(await v.getAttribute('data-camera')), target: parse(await v.getAttribute('data-target')) };
+}

@@ -1,12 +1,14 @@
 import { ChangeDetectionStrategy, Component, computed, effect, inject, input, signal, untracked } from '@angular/core';
 import { Router, RouterLink } from '@angular/router';
-import { BrepObject } from '../brep/brep-owl-loader';
+import { BrepObject, faceDisplayName, surfaceWord } from '../brep/brep-owl-loader';
 import { BrepService } from '../brep/brep.service';
 import { FaceHighlight, FacePick, LegendEntry, PartViewerComponent } from '../part-viewer/part-viewer.component';
+import { PartSummary, PartsService } from '../parts/parts.service';
 import { ConditionCategory, GeometricCondition, faceLabel, groupByClass, paramText } from '../shared/conditions';
-import { errorText } from '../sparql/kb-error';
+import { StoreErrorComponent } from '../shared/store-error.component';
 import { localName } from '../sparql/sparql-text';
 import { AnnotationService } from './annotation.service';
+import { NoGraspDrafts } from './no-grasp-drafts';
 import { NoGraspSelection } from './no-grasp-selection';
 
 const NO_GRASP = '#d62828';
@@ -15,7 +17,7 @@ const PINNED = '#f97316';
 
 @Component({
   selector: 'app-annotator',
-  imports: [PartViewerComponent, RouterLink],
+  imports: [PartViewerComponent, RouterLink, StoreErrorComponent],
   changeDetection: ChangeDetectionStrategy.OnPush,
   templateUrl: './annotator.component.html',
   styleUrl: './annotator.component.css',
@@ -23,57 +25,118 @@ const PINNED = '#f97316';
 export class AnnotatorComponent {
   /** route parameter: the part IRI */
   readonly id = input.required<string>();
+  /** query parameter: `plan` when the operator came from "Plan grasps" on a part that is not annotated */
+  readonly next = input<string | undefined>();
   private readonly brep = inject(BrepService);
   private readonly annotation = inject(AnnotationService);
+  private readonly partsService = inject(PartsService);
+  private readonly drafts = inject(NoGraspDrafts);
   private readonly router = inject(Router);
 
   protected readonly part = signal<BrepObject | null>(null);
-  protected readonly loadError = signal<string | null>(null);
+  protected readonly summary = signal<PartSummary | null>(null);
+  protected readonly notFound = signal(false);
+  protected readonly loadError = signal<unknown>(null);
   protected readonly step = signal<'select' | 'running' | 'conditions'>('select');
   protected readonly selection = signal<NoGraspSelection>(NoGraspSelection.from([]));
+  /** the part has geometric conditions in the store (shown without annotating again) */
+  protected readonly annotated = signal(false);
+  protected readonly draftRestored = signal(false);
   protected readonly progress = signal<{ text: string; index: number; total: number } | null>(null);
-  protected readonly runError = signal<string | null>(null);
+  protected readonly runError = signal<unknown>(null);
   protected readonly conditions = signal<GeometricCondition[]>([]);
   protected readonly categories = computed<ConditionCategory[]>(() => groupByClass(this.conditions()));
   protected readonly expanded = signal<Record<string, boolean>>({});
   protected readonly hoveredCondition = signal<GeometricCondition | null>(null);
   protected readonly pinnedCondition = signal<GeometricCondition | null>(null);
+  /** a face named in the panel (chip or face list) under the pointer or keyboard focus */
+  protected readonly spotlight = signal<string | null>(null);
   protected readonly objects = computed(() => (this.part() ? [this.part()!] : []));
-  protected readonly partName = computed(() => localName(this.id()));
+  protected readonly partName = computed(() => this.summary()?.label ?? (this.notFound() ? 'Part not found' : '…'));
   protected readonly faceLabel = faceLabel;
   protected readonly paramText = paramText;
+  protected readonly faceName = faceDisplayName;
+  protected readonly surfaceWord = surfaceWord;
   protected readonly localName = localName;
+  /** step 1's main button: apply a change, annotate a new part, or just show the stored conditions again */
+  protected readonly action = computed(() => {
+    const s = this.selection();
+    if (s.changed) return { label: 'Apply no-grasp annotations', run: true };
+    if (this.annotated()) return { label: 'Show the geometric conditions', run: false };
+    return { label: s.actionLabel, run: true };
+  });
 
   protected readonly highlights = computed<FaceHighlight[]>(() => {
     if (this.step() !== 'conditions') return [{ faces: this.selection().selected, color: NO_GRASP }];
-    const noGrasp = this.conditions().flatMap((c) => c.noGraspFaces);
+    const noGrasp = new Set(this.conditions().flatMap((c) => c.noGraspFaces));
     const shown = this.hoveredCondition() ?? this.pinnedCondition();
-    return [
-      { faces: noGrasp, color: NO_GRASP },
-      ...(shown ? [{ faces: shown.faces, color: shown === this.pinnedCondition() ? PINNED : CONDITION }] : []),
-    ];
+    const out: FaceHighlight[] = [{ faces: [...noGrasp], color: NO_GRASP }];
+    if (shown) {
+      const color = shown === this.pinnedCondition() && !this.hoveredCondition() ? PINNED : CONDITION;
+      // a noGrasp face of the condition keeps its colour, outlined: the reason stays visible
+      out.push({ faces: shown.faces.filter((f) => !noGrasp.has(f)), color });
+      out.push({ faces: shown.faces.filter((f) => noGrasp.has(f)), color, style: 'outline' });
+    }
+    return out;
   });
+  protected readonly focusFaces = computed(() => (this.step() === 'conditions' ? this.pinnedCondition()?.faces ?? [] : []));
   protected readonly legend = computed<LegendEntry[]>(() => this.step() === 'conditions'
     ? [{ label: 'noGrasp face', color: NO_GRASP }, { label: 'hovered condition', color: CONDITION }, { label: 'selected condition', color: PINNED }]
-    : [{ label: 'noGrasp (selected)', color: NO_GRASP }, { label: 'under the cursor', color: '#ffd54a' }]);
+    : [{ label: 'noGrasp (selected)', color: NO_GRASP }]);
 
   constructor() {
     effect(() => {
       const id = this.id();
       untracked(() => void this.load(id));
     });
+    // picks not applied yet are kept as a draft: breadcrumb, Back or reload lose nothing
+    effect(() => {
+      const s = this.selection();
+      const part = this.part();
+      if (part) untracked(() => this.drafts.keep(part.objectIri, s));
+    });
   }
 
   private async load(partIri: string): Promise<void> {
     this.part.set(null);
+    this.summary.set(null);
+    this.notFound.set(false);
     this.loadError.set(null);
     this.step.set('select');
+    this.draftRestored.set(false);
+    this.conditions.set([]);
+    // the store's list says whether the part exists and is annotated; the shape loads meanwhile
+    const summary = this.partsService.summary(partIri);
+    const shape = this.brep.load(partIri);
+    shape.catch(() => undefined);
     try {
-      const part = await this.brep.load(partIri);
+      const s = await summary;
+      if (partIri !== this.id()) return;
+      if (!s) {
+        this.notFound.set(true);
+        return;
+      }
+      this.summary.set(s);
+      const conditions = s.annotated ? this.annotation.conditions(partIri) : Promise.resolve([]);
+      const part = await shape;
+      part.label = s.label;
+      const stored = await conditions;
+      if (partIri !== this.id()) return;
+      let selection = NoGraspSelection.from(part.faces);
+      const draft = this.drafts.read(partIri);
+      if (draft) {
+        const restored = selection.withChosen(draft);
+        if (restored.changed) {
+          selection = restored;
+          this.draftRestored.set(true);
+        }
+      }
+      this.selection.set(selection);
+      this.annotated.set(stored.length > 0);
       this.part.set(part);
-      this.selection.set(NoGraspSelection.from(part.faces));
+      if (stored.length && !this.draftRestored()) this.showConditions(stored);
     } catch (e) {
-      this.loadError.set(errorText(e));
+      if (partIri === this.id()) this.loadError.set(e);
     }
   }
 
@@ -85,16 +148,32 @@ export class AnnotatorComponent {
     if (this.step() === 'select') this.selection.update((s) => s.toggle(pick.face.iri));
   }
 
+  protected toggleFace(face: string): void {
+    this.selection.update((s) => s.toggle(face));
+  }
+
   protected removeFace(face: string): void {
     this.selection.update((s) => s.remove(face));
+    if (this.spotlight() === face) this.spotlight.set(null);
   }
 
   protected clearAll(): void {
     this.selection.update((s) => s.clear());
   }
 
-  /** Step 2: noGrasp update, the annotation sequence restricted to the part, then the conditions. */
+  protected discardDraft(): void {
+    const part = this.part();
+    if (!part) return;
+    this.selection.update((s) => s.withChosen(s.storedFaces));
+    this.draftRestored.set(false);
+  }
+
+  /** Step 1's button: the noGrasp update, the annotation sequence restricted to the part, then the conditions; or only the stored conditions. */
   protected async apply(): Promise<void> {
+    if (!this.action().run) {
+      this.step.set('conditions');
+      return;
+    }
     const partIri = this.id();
     this.step.set('running');
     this.runError.set(null);
@@ -108,27 +187,35 @@ export class AnnotatorComponent {
         this.progress.set({ text: `Inferring geometric conditions: ${file.replace('annotation/', '')}`, index, total }));
       this.progress.set({ text: 'Loading the geometric conditions', index: 1, total: 1 });
       const conditions = await this.annotation.conditions(partIri);
-      this.conditions.set(conditions);
-      const expanded: Record<string, boolean> = {};
-      for (const c of groupByClass(conditions)) expanded[c.conditionClass] = c.conditions.length <= 4;
-      this.expanded.set(expanded);
-      this.pinnedCondition.set(null);
-      this.step.set('conditions');
+      // the flags in the store are now the selection
+      const part = this.part();
+      if (part) {
+        const selected = new Set(this.selection().selected);
+        this.selection.set(NoGraspSelection.from(part.faces.map((f) => ({ iri: f.iri, noGrasp: selected.has(f.iri) }))));
+      }
+      this.draftRestored.set(false);
+      this.annotated.set(conditions.length > 0);
+      this.partsService.markAnnotated(partIri, conditions.length);
+      this.showConditions(conditions);
     } catch (e) {
-      this.runError.set(errorText(e));
+      this.runError.set(e);
       this.step.set('select');
     } finally {
       this.progress.set(null);
     }
   }
 
+  private showConditions(conditions: GeometricCondition[]): void {
+    this.conditions.set(conditions);
+    const expanded: Record<string, boolean> = {};
+    for (const c of groupByClass(conditions)) expanded[c.conditionClass] = c.conditions.length <= 4;
+    this.expanded.set(expanded);
+    this.pinnedCondition.set(null);
+    this.step.set('conditions');
+  }
+
   protected backToFaces(): void {
-    const part = this.part();
-    if (part) {
-      // the flags in the store are now the selection
-      const selected = new Set(this.selection().selected);
-      this.selection.set(NoGraspSelection.from(part.faces.map((f) => ({ iri: f.iri, noGrasp: selected.has(f.iri) }))));
-    }
+    this.hoveredCondition.set(null);
     this.step.set('select');
   }
 

@@ -37,6 +37,12 @@ export class NoGraspSelection {
     return new NoGraspSelection(this.faces, this.stored, next);
   }
 
+  /** The same faces with these chosen (a draft restored after a reload); unknown faces are ignored. */
+  withChosen(faces: readonly string[]): NoGraspSelection {
+    const known = new Set(this.faces);
+    return new NoGraspSelection(this.faces, this.stored, new Set(faces.filter((f) => known.has(f))));
+  }
+
   clear(): NoGraspSelection {
     return new NoGraspSelection(this.faces, this.stored, new Set());
   }
@@ -44,6 +50,11 @@ export class NoGraspSelection {
   /** Selected faces in display order. */
   get selected(): string[] {
     return this.faces.filter((f) => this.chosen.has(f));
+  }
+
+  /** The flags as they are in the store. */
+  get storedFaces(): string[] {
+    return this.faces.filter((f) => this.stored.has(f));
   }
 
   get selectedNames(): string[] {

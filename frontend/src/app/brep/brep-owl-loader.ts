@@ -1,6 +1,6 @@
 import {
-  BufferAttribute, BufferGeometry, Color, DoubleSide, Float32BufferAttribute, Group, LineBasicMaterial,
-  LineSegments, Loader, LoadingManager, Mesh, MeshStandardMaterial,
+  BufferAttribute, BufferGeometry, Color, DoubleSide, Group, LineBasicMaterial, LineSegments, Loader, LoadingManager, Material,
+  Mesh, MeshStandardMaterial, Vector3,
 } from 'three';
 import type { Sparql } from '../sparql/knowledge-base.service';
 import { SparqlResults, appendValues, bool, iri, localName, num, str } from '../sparql/sparql-text';
@@ -26,9 +26,53 @@ export interface BrepFace {
   /** first triangle of the face in the mesh, and how many */
   triangleStart: number;
   triangleCount: number;
+  /** first outline segment of the face, and how many (filled by parse) */
+  edgeStart?: number;
+  edgeCount?: number;
 }
 
 export const BASE_FACE_COLOR = new Color('#b9c3cf');
+export const BASE_EDGE_COLOR = new Color('#2b3440');
+
+/** "Face12" → "Face 12": the name an operator reads. */
+export function faceDisplayName(faceIri: string): string {
+  return localName(faceIri).replace(/([A-Za-z])(\d)/g, '$1 $2');
+}
+
+/** cad:Plane → "plane", cad:CylindricalSurface → "cylinder". */
+export function surfaceWord(surfaceType: string | undefined): string {
+  if (!surfaceType) return 'face';
+  if (/^Plane$/i.test(surfaceType)) return 'plane';
+  if (/Cylind/i.test(surfaceType)) return 'cylinder';
+  return surfaceType.replace(/([a-z])([A-Z])/g, '$1 $2').toLowerCase();
+}
+
+/**
+ * One set of materials for every BrepObject: three.js keeps a shader program while a material
+ * uses it, so shared materials keep the programs compiled across views (compiling them costs
+ * 0.2-0.4 s in software WebGL) and the viewer can warm them up once.
+ */
+export class BrepMaterials {
+  private static instance?: BrepMaterials;
+  readonly faces = new MeshStandardMaterial({
+    vertexColors: true, side: DoubleSide, metalness: 0.05, roughness: 0.75,
+    polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+  });
+  /** see-through faces: hidden faces (the far side of a pair, a bore) show through */
+  readonly xray = new MeshStandardMaterial({
+    vertexColors: true, side: DoubleSide, metalness: 0.05, roughness: 0.75, transparent: true, opacity: 0.35,
+    depthWrite: false, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
+  });
+  readonly edges = new LineBasicMaterial({ vertexColors: true });
+
+  static get shared(): BrepMaterials {
+    return (BrepMaterials.instance ??= new BrepMaterials());
+  }
+
+  get all(): Material[] {
+    return [this.faces, this.xray, this.edges];
+  }
+}
 
 /**
  * One OntoBREP object as three.js: a single BufferGeometry (non-indexed, typed arrays, one
@@ -38,6 +82,8 @@ export const BASE_FACE_COLOR = new Color('#b9c3cf');
 export class BrepObject extends Group {
   readonly faces: BrepFace[];
   readonly mesh: Mesh<BufferGeometry, MeshStandardMaterial>;
+  /** a readable name (rdfs:label where the caller knows it) */
+  label: string;
   readonly edges: LineSegments;
   /** triangle index → face index (triangle order = geometry order) */
   readonly faceOfTriangle: Uint32Array;
@@ -47,6 +93,7 @@ export class BrepObject extends Group {
     faceOfTriangle: Uint32Array, edgePositions: Float32Array) {
     super();
     this.name = localName(objectIri);
+    this.label = this.name;
     this.faces = faces;
     this.faceOfTriangle = faceOfTriangle;
     faces.forEach((f, i) => this.byIri.set(f.iri, i));
@@ -58,15 +105,14 @@ export class BrepObject extends Group {
     for (const f of faces) geometry.addGroup(f.triangleStart * 3, f.triangleCount * 3, 0);
     geometry.computeBoundingBox();
     geometry.computeBoundingSphere();
-    this.mesh = new Mesh(geometry, new MeshStandardMaterial({
-      vertexColors: true, side: DoubleSide, metalness: 0.05, roughness: 0.75,
-      polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1,
-    }));
+    const materials = BrepMaterials.shared;
+    this.mesh = new Mesh(geometry, materials.faces);
     this.mesh.name = `${this.name} faces`;
     this.mesh.userData = { brep: this };
     const edgeGeometry = new BufferGeometry();
-    edgeGeometry.setAttribute('position', new Float32BufferAttribute(edgePositions, 3));
-    this.edges = new LineSegments(edgeGeometry, new LineBasicMaterial({ color: 0x2b3440 }));
+    edgeGeometry.setAttribute('position', new BufferAttribute(edgePositions, 3));
+    edgeGeometry.setAttribute('color', new BufferAttribute(new Float32Array(edgePositions.length), 3));
+    this.edges = new LineSegments(edgeGeometry, materials.edges);
     this.edges.name = `${this.name} edges`;
     this.edges.raycast = () => undefined;
     this.add(this.mesh, this.edges);
@@ -83,14 +129,43 @@ export class BrepObject extends Group {
     return this.faces[this.faceOfTriangle[triangle]];
   }
 
-  /** Paints every face in the base colour. */
+  /** Paints every face and outline in the base colours. */
   resetColors(color: Color = BASE_FACE_COLOR): void {
-    const attr = this.mesh.geometry.getAttribute('color') as BufferAttribute;
-    const a = attr.array as Float32Array;
-    for (let i = 0; i < a.length; i += 3) {
-      a[i] = color.r; a[i + 1] = color.g; a[i + 2] = color.b;
+    fill(this.mesh.geometry.getAttribute('color') as BufferAttribute, 0, Infinity, color);
+    fill(this.edges.geometry.getAttribute('color') as BufferAttribute, 0, Infinity, BASE_EDGE_COLOR);
+  }
+
+  /** Draws one face's outline in a colour; false when the face is not this object's. */
+  setFaceOutline(faceIri: string, color: Color): boolean {
+    const index = this.byIri.get(faceIri);
+    if (index === undefined) return false;
+    const f = this.faces[index];
+    fill(this.edges.geometry.getAttribute('color') as BufferAttribute, (f.edgeStart ?? 0) * 2, (f.edgeCount ?? 0) * 2, color);
+    return true;
+  }
+
+  /** Area-weighted centre and outward normal of a face (object coordinates), for turning the view towards it. */
+  faceFrame(faceIri: string): { center: Vector3; normal: Vector3; area: number } | undefined {
+    const index = this.byIri.get(faceIri);
+    if (index === undefined) return undefined;
+    const f = this.faces[index];
+    const p = this.mesh.geometry.getAttribute('position').array as Float32Array;
+    const center = new Vector3(), normal = new Vector3();
+    let area = 0;
+    for (let t = f.triangleStart; t < f.triangleStart + f.triangleCount; t++) {
+      const o = t * 9;
+      const ax = p[o + 3] - p[o], ay = p[o + 4] - p[o + 1], az = p[o + 5] - p[o + 2];
+      const bx = p[o + 6] - p[o], by = p[o + 7] - p[o + 1], bz = p[o + 8] - p[o + 2];
+      const nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+      const a = Math.hypot(nx, ny, nz) / 2;
+      area += a;
+      normal.x += nx; normal.y += ny; normal.z += nz;
+      center.x += a * (p[o] + p[o + 3] + p[o + 6]) / 3;
+      center.y += a * (p[o + 1] + p[o + 4] + p[o + 7]) / 3;
+      center.z += a * (p[o + 2] + p[o + 5] + p[o + 8]) / 3;
     }
-    attr.needsUpdate = true;
+    if (area === 0) return undefined;
+    return { center: center.divideScalar(area), normal: normal.normalize(), area };
   }
 
   /** Paints one face. */
@@ -98,22 +173,25 @@ export class BrepObject extends Group {
     const index = this.byIri.get(faceIri);
     if (index === undefined) return false;
     const f = this.faces[index];
-    const attr = this.mesh.geometry.getAttribute('color') as BufferAttribute;
-    const a = attr.array as Float32Array;
-    for (let i = f.triangleStart * 9, end = (f.triangleStart + f.triangleCount) * 9; i < end; i += 3) {
-      a[i] = color.r; a[i + 1] = color.g; a[i + 2] = color.b;
-    }
-    attr.needsUpdate = true;
+    fill(this.mesh.geometry.getAttribute('color') as BufferAttribute, f.triangleStart * 3, f.triangleCount * 3, color);
     return true;
   }
 
-  /** Frees the GPU buffers of the mesh and outline. */
+  /** Frees the GPU buffers of the mesh and outline (the materials are shared and stay). */
   disposeGeometry(): void {
     this.mesh.geometry.dispose();
-    this.mesh.material.dispose();
     this.edges.geometry.dispose();
-    (this.edges.material as LineBasicMaterial).dispose();
   }
+}
+
+/** Sets `count` vertex colours from vertex `start` (to the end for Infinity). */
+function fill(attr: BufferAttribute, start: number, count: number, color: Color): void {
+  const a = attr.array as Float32Array;
+  const end = Math.min(a.length, count === Infinity ? a.length : (start + count) * 3);
+  for (let i = start * 3; i < end; i += 3) {
+    a[i] = color.r; a[i + 1] = color.g; a[i + 2] = color.b;
+  }
+  attr.needsUpdate = true;
 }
 
 /** Face IRIs in natural order (Face2 before Face10). */
@@ -206,7 +284,9 @@ export class BrepOwlLoader extends Loader<BrepObject> {
         }
         faceOfTriangle[t] = index;
       }
+      face.edgeStart = edges.length / 6;
       boundaryEdges(c, count, edges);
+      face.edgeCount = edges.length / 6 - face.edgeStart;
     });
     return new BrepObject(objectIri, faces, positions, normals, faceOfTriangle, new Float32Array(edges));
   }

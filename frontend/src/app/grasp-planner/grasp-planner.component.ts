@@ -5,18 +5,19 @@ import { Box3, Group, Object3D, Vector3 } from 'three';
 import { BrepObject } from '../brep/brep-owl-loader';
 import { BrepService } from '../brep/brep.service';
 import { FaceHighlight, LegendEntry, PartViewerComponent } from '../part-viewer/part-viewer.component';
-import { faceLabel, humanize, paramText } from '../shared/conditions';
-import { errorText } from '../sparql/kb-error';
+import { PartSummary, PartsService } from '../parts/parts.service';
+import { faceLabel, faceName, humanize, paramText } from '../shared/conditions';
+import { StoreErrorComponent } from '../shared/store-error.component';
 import { localName } from '../sparql/sparql-text';
 import { GraspPlannerService, GripperSummary } from './grasp-planner.service';
-import { Capability, GraspMode, GripperInfo, statusLine } from './planning';
+import { Capability, GraspMode, GripperInfo, rangeText, statusLine } from './planning';
 
 export const MATCH_COLOR = '#f97316';
 const NO_GRASP = '#d62828';
 
 @Component({
   selector: 'app-grasp-planner',
-  imports: [PartViewerComponent, RouterLink, NgTemplateOutlet],
+  imports: [PartViewerComponent, RouterLink, NgTemplateOutlet, StoreErrorComponent],
   changeDetection: ChangeDetectionStrategy.OnPush,
   templateUrl: './grasp-planner.component.html',
   styleUrl: './grasp-planner.component.css',
@@ -31,18 +32,22 @@ export class GraspPlannerComponent {
 
   private readonly planner = inject(GraspPlannerService);
   private readonly brep = inject(BrepService);
+  private readonly partsService = inject(PartsService);
   private readonly router = inject(Router);
 
   protected readonly grippers = signal<GripperSummary[]>([]);
-  protected readonly grippersError = signal<string | null>(null);
+  protected readonly grippersError = signal<unknown>(null);
   protected readonly part = signal<BrepObject | null>(null);
+  protected readonly summary = signal<PartSummary | null>(null);
+  protected readonly notFound = signal(false);
   protected readonly gripperGroup = signal<Group | null>(null);
-  protected readonly partError = signal<string | null>(null);
+  protected readonly partError = signal<unknown>(null);
   protected readonly gripperInfo = signal<GripperInfo | null>(null);
   protected readonly modes = signal<GraspMode[] | null>(null);
   protected readonly planStep = signal<string | null>(null);
-  protected readonly planError = signal<string | null>(null);
-  protected readonly geometryError = signal<string | null>(null);
+  protected readonly planError = signal<unknown>(null);
+  protected readonly geometryError = signal<unknown>(null);
+  protected readonly partName = computed(() => this.summary()?.label ?? (this.notFound() ? 'Part not found' : '…'));
   /** bumped when the gripper was moved beside the part, so the view refits */
   private readonly layout = signal(0);
 
@@ -72,18 +77,24 @@ export class GraspPlannerComponent {
   });
   protected readonly highlights = computed<FaceHighlight[]>(() => {
     const m = this.selected();
-    const noGrasp = this.part()?.faces.filter((f) => f.noGrasp).map((f) => f.iri) ?? [];
-    const out: FaceHighlight[] = [{ faces: noGrasp, color: NO_GRASP }];
+    const noGrasp = new Set(this.part()?.faces.filter((f) => f.noGrasp).map((f) => f.iri) ?? []);
+    const out: FaceHighlight[] = [{ faces: [...noGrasp], color: NO_GRASP }];
     if (m) {
       const cap = this.gripperInfo()?.capabilities.find((c) => c.iri === m.capability);
-      out.push({ faces: [...m.faces, ...(cap?.faces ?? [])], color: MATCH_COLOR });
+      // the face to grip in the match colour; a noGrasp face of an invalid match stays red, outlined: the reason shows
+      out.push({ faces: [...m.faces.filter((f) => !noGrasp.has(f)), ...(cap?.faces ?? [])], color: MATCH_COLOR });
+      out.push({ faces: m.faces.filter((f) => noGrasp.has(f)), color: MATCH_COLOR, style: 'outline' });
     }
     return out;
   });
-  protected readonly legend: LegendEntry[] = [
+  protected readonly focusFaces = computed(() => this.selected()?.faces ?? []);
+  protected readonly legend = computed<LegendEntry[]>(() => [
     { label: 'selected match (part and fingers)', color: MATCH_COLOR },
     { label: 'noGrasp face', color: NO_GRASP },
-  ];
+    ...(this.selected() && !this.selected()!.valid ? [{ label: 'noGrasp face of the selected match', color: MATCH_COLOR, outline: true }] : []),
+  ]);
+  protected readonly rangeText = rangeText;
+  protected readonly faceName = faceName;
   protected readonly localName = localName;
   protected readonly faceLabel = faceLabel;
   protected readonly paramText = paramText;
@@ -106,18 +117,31 @@ export class GraspPlannerComponent {
     try {
       this.grippers.set(await this.planner.grippers());
     } catch (e) {
-      this.grippersError.set(errorText(e));
+      this.grippersError.set(e);
     }
   }
 
   private async loadPart(partIri: string): Promise<void> {
     this.part.set(null);
+    this.summary.set(null);
+    this.notFound.set(false);
     this.partError.set(null);
+    const shape = this.brep.load(partIri);
+    shape.catch(() => undefined);
     try {
-      this.part.set(await this.brep.load(partIri));
+      const s = await this.partsService.summary(partIri);
+      if (partIri !== this.id()) return;
+      if (!s) {
+        this.notFound.set(true);
+        return;
+      }
+      this.summary.set(s);
+      const part = await shape;
+      part.label = s.label;
+      this.part.set(part);
       this.placeGripper();
     } catch (e) {
-      this.partError.set(errorText(e));
+      if (partIri === this.id()) this.partError.set(e);
     }
   }
 
@@ -135,7 +159,7 @@ export class GraspPlannerComponent {
       if (token !== this.token) return;
       this.gripperGroup.set(g);
       this.placeGripper();
-    }, (e) => token === this.token && this.geometryError.set(errorText(e)));
+    }, (e) => token === this.token && this.geometryError.set(e));
     try {
       this.planStep.set('Loading the gripper\'s capabilities');
       const info = await this.planner.gripper(gripperIri);
@@ -145,7 +169,7 @@ export class GraspPlannerComponent {
       if (token !== this.token) return;
       this.modes.set(modes);
     } catch (e) {
-      if (token === this.token) this.planError.set(errorText(e));
+      if (token === this.token) this.planError.set(e);
     } finally {
       if (token === this.token) this.planStep.set(null);
     }
@@ -166,8 +190,9 @@ export class GraspPlannerComponent {
     this.layout.update((n) => n + 1);
   }
 
+  /** Each choice is a history entry: Back undoes it, a deep link restores it. */
   private setQuery(params: Record<string, string | null>): void {
-    void this.router.navigate([], { queryParams: params, queryParamsHandling: 'merge', replaceUrl: true });
+    void this.router.navigate([], { queryParams: params, queryParamsHandling: 'merge' });
   }
 
   protected chooseGripper(iri: string): void {
@@ -192,7 +217,7 @@ export class GraspPlannerComponent {
 
   protected fingerText(cap: Capability | undefined): string {
     if (!cap) return '';
-    return [...cap.fingers].map(([finger, faces]) => `${localName(finger).replace(/^.*_/, '')}: ${faces.map(localName).join(', ')}`).join(' · ');
+    return [...cap.fingers].map(([finger, faces]) => `${localName(finger).replace(/^.*_/, '')}: ${faces.map(faceName).join(', ')}`).join(' · ');
   }
 
   protected capOf(m: GraspMode): Capability | undefined {

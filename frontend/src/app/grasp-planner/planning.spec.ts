@@ -3,7 +3,9 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { parseConditions } from '../shared/conditions';
 import { SparqlResults, localName } from '../sparql/sparql-text';
-import { attachConditions, collectScores, groupMatches, parseGripper, rankModes, scoreRequests, statusLine } from './planning';
+import {
+  attachConditions, checkReason, collectScores, groupMatches, parseGripper, rangeText, rankModes, scoreRequests, statusLine,
+} from './planning';
 
 interface PlanFixture {
   matches: SparqlResults;
@@ -62,7 +64,7 @@ describe('grasp planning (grouping, validity, ranking)', () => {
     const last = modes[2];
     expect(last.valid).toBe(false);
     expect(last.score).toBeUndefined();
-    expect(last.reasons).toEqual(['face Face1 is noGrasp']);
+    expect(last.reasons).toEqual(['Face 1 is marked noGrasp (must not be touched)']);
     expect(localName(modes[0].condition)).toBe('TwoParallelPlanarFacesOutwards_CubeBlock_Face3-Face4');
     // the invalid match is not scored
     expect(requests.get(RELATIVE)!.some((r) => r.includes('Face1-Face2'))).toBe(false);
@@ -90,10 +92,21 @@ describe('grasp planning (grouping, validity, ranking)', () => {
     const drafts = groupMatches(rows);
     const modes = rankModes(drafts, new Map([[`${G}scored ${G}Range`, 1]]));
     expect(modes.map((m) => localName(m.condition))).toEqual(['scored', 'free', 'nothing', 'wide']);
-    expect(modes[2].reasons).toEqual(['Closing: distanceEuclidean is missing (range [0, 110] mm)']);
-    expect(modes[3].reasons).toEqual(['Closing: distanceEuclidean = 150 mm is outside [0, 110] mm']);
+    expect(modes[2].reasons).toEqual(['jaw opening needed: not known for this condition; this gripper opens 0–110 mm']);
+    expect(modes[3].reasons).toEqual(['jaw opening needed: 150 mm; this gripper opens 0–110 mm']);
     expect(modes[1].valid).toBe(true);
     expect(modes[1].score).toBeUndefined();
+  });
+
+  it('reasons and ranges in words with units, one number format', () => {
+    const inside = G + 'PlanarParallelFromInsideGrasp';
+    expect(checkReason('http://kb.local/rest/kb/cad.owl#distanceEuclidean', inside, 20, 130, 10))
+      .toBe('jaw opening needed: 10 mm; this gripper opens 20–130 mm from inside');
+    expect(rangeText('http://kb.local/rest/kb/cad.owl#radius', G + 'VShapedNotchFromOutsideGrasp', 3, 30))
+      .toBe('holds radii of 3–30 mm from outside');
+    // 17.000000001 and 8 print alike; 706.858347 keeps two decimals
+    expect(checkReason('http://kb.local/rest/kb/cad.owl#area', G + 'PlanarSurfaceVacuumSuctionGrasp', 706.858347, 1e6, 17.000000001))
+      .toBe('face area: 17 mm²; this gripper holds on faces of 706.86–1000000 mm²');
   });
 
   it('gripper.rq: four capabilities with their finger faces and checks', () => {

@@ -3,7 +3,7 @@
 // annotation/conditions.rq, run the feasibility rule strings for the valid matches,
 // then rank: valid first by descending mean score, unscored after scored, then by IRIs.
 import { Binding, bool, iri, localName, num, row, str } from '../sparql/sparql-text';
-import { ConditionParams, GeometricCondition, UNIT_OF_PROPERTY, formatNumber } from '../shared/conditions';
+import { CAD, ConditionParams, GRASP, GeometricCondition, UNIT_OF_PROPERTY, faceName, formatNumber, humanize } from '../shared/conditions';
 
 export interface ValueCheck {
   check: string;
@@ -54,7 +54,7 @@ export function groupMatches(rows: Binding[]): MatchDraft[] {
       matches.set(key, m);
     }
     const noGraspFace = str(b, 'noGraspFace');
-    if (noGraspFace) addOnce(m.reasons, `face ${localName(noGraspFace)} is noGrasp`);
+    if (noGraspFace) addOnce(m.reasons, `${faceName(noGraspFace)} is marked noGrasp (must not be touched)`);
     const check = str(b, 'valueCheckingType');
     if (!check) continue; // the capability has no value checks
     const property = str(b, 'valueToCheckProperty') ?? '';
@@ -64,13 +64,7 @@ export function groupMatches(rows: Binding[]): MatchDraft[] {
     const value = num(b, 'geoCondParamValue');
     const method = str(b, 'valueCheckFeasibilityScoreMethod');
     if (!m.checks.some((c) => c.check === check)) m.checks.push({ check, property, value, min, max, passes, method });
-    if (!passes) {
-      const unit = UNIT_OF_PROPERTY[property] ? ` ${UNIT_OF_PROPERTY[property]}` : '';
-      const range = `[${formatNumber(min)}, ${formatNumber(max)}]${unit}`;
-      addOnce(m.reasons, value === undefined
-        ? `${localName(check)}: ${localName(property)} is missing (range ${range})`
-        : `${localName(check)}: ${localName(property)} = ${formatNumber(value)}${unit} is outside ${range}`);
-    }
+    if (!passes) addOnce(m.reasons, checkReason(property, m.capabilityClass, min, max, value));
     if (method) m.scoredChecks.set(check, method);
   }
   return [...matches.values()];
@@ -141,6 +135,36 @@ export function ranking(a: GraspMode, b: GraspMode): number {
   if (a.capability !== b.capability) return a.capability < b.capability ? -1 : 1;
   if (a.condition !== b.condition) return a.condition < b.condition ? -1 : 1;
   return 0;
+}
+
+/** What a value check measures, in an operator's words. */
+const MEASURES: Record<string, { measure: string; range: (span: string) => string }> = {
+  [CAD + 'distanceEuclidean']: { measure: 'jaw opening needed', range: (span) => `opens ${span}` },
+  [CAD + 'radius']: { measure: 'radius', range: (span) => `holds radii of ${span}` },
+  [CAD + 'area']: { measure: 'face area', range: (span) => `holds on faces of ${span}` },
+  [GRASP + 'overlappingArea']: { measure: 'overlapping area', range: (span) => `needs ${span} of overlap` },
+};
+
+function side(capabilityClass: string): string {
+  if (/FromInside/.test(capabilityClass)) return ' from inside';
+  if (/FromOutside/.test(capabilityClass)) return ' from outside';
+  return '';
+}
+
+/** A gripper's range in words with units: "opens 20–130 mm from inside". */
+export function rangeText(property: string, capabilityClass: string, min: number, max: number): string {
+  const unit = UNIT_OF_PROPERTY[property] ? ` ${UNIT_OF_PROPERTY[property]}` : '';
+  const span = `${formatNumber(min)}–${formatNumber(max)}${unit}`;
+  const words = MEASURES[property];
+  return (words ? words.range(span) : `takes ${humanize(localName(property)).toLowerCase()} of ${span}`) + side(capabilityClass);
+}
+
+/** Why a value check failed: "jaw opening needed: 10 mm; this gripper opens 20–130 mm from inside". */
+export function checkReason(property: string, capabilityClass: string, min: number, max: number, value: number | undefined): string {
+  const unit = UNIT_OF_PROPERTY[property] ? ` ${UNIT_OF_PROPERTY[property]}` : '';
+  const measure = MEASURES[property]?.measure ?? humanize(localName(property)).toLowerCase();
+  const needed = value === undefined ? `${measure}: not known for this condition` : `${measure}: ${formatNumber(value)}${unit}`;
+  return `${needed}; this gripper ${rangeText(property, capabilityClass, min, max)}`;
 }
 
 export function statusLine(modes: GraspMode[]): string {

@@ -1,11 +1,18 @@
-import { ChangeDetectionStrategy, Component, ElementRef, OnInit, computed, inject, signal, viewChild } from '@angular/core';
+import { ChangeDetectionStrategy, Component, ElementRef, OnInit, afterRenderEffect, computed, inject, signal, viewChild } from '@angular/core';
 import { RouterLink } from '@angular/router';
-import { errorText } from '../sparql/kb-error';
-import { PartSummary, PartsService } from './parts.service';
+import { StoreErrorComponent } from '../shared/store-error.component';
+import { PartSummary, PartsService, UploadProgress, UploadedPart } from './parts.service';
+
+interface Duplicate {
+  fileName: string;
+  file: File;
+  labels: string;
+  existing: UploadedPart[];
+}
 
 @Component({
   selector: 'app-parts',
-  imports: [RouterLink],
+  imports: [RouterLink, StoreErrorComponent],
   changeDetection: ChangeDetectionStrategy.OnPush,
   templateUrl: './parts.component.html',
   styleUrl: './parts.component.css',
@@ -14,20 +21,28 @@ export class PartsComponent implements OnInit {
   private readonly service = inject(PartsService);
   protected readonly parts = signal<PartSummary[]>([]);
   protected readonly loading = signal(true);
-  protected readonly listError = signal<string | null>(null);
+  protected readonly listError = signal<unknown>(null);
   protected readonly search = signal('');
   protected readonly filtered = computed(() => {
     const q = this.search().trim().toLowerCase();
     return this.parts().filter((p) => !q || p.label.toLowerCase().includes(q) || p.iri.toLowerCase().includes(q));
   });
-  protected readonly upload = signal<{ stage: string; fraction?: number } | null>(null);
-  protected readonly uploadError = signal<string | null>(null);
-  protected readonly uploadDone = signal<string | null>(null);
+  protected readonly upload = signal<UploadProgress | null>(null);
+  protected readonly uploadError = signal<{ fileName: string; error: unknown } | null>(null);
+  protected readonly added = signal<{ fileName: string; labels: string; iri: string } | null>(null);
+  protected readonly duplicate = signal<Duplicate | null>(null);
+  protected readonly deleted = signal<string | null>(null);
   protected readonly toDelete = signal<PartSummary | null>(null);
   protected readonly deleting = signal(false);
-  protected readonly deleteError = signal<string | null>(null);
+  protected readonly deleteError = signal<unknown>(null);
   private readonly fileInput = viewChild.required<ElementRef<HTMLInputElement>>('file');
   private readonly dialog = viewChild.required<ElementRef<HTMLDialogElement>>('confirm');
+  private readonly next = viewChild<ElementRef<HTMLAnchorElement>>('next');
+
+  constructor() {
+    // after an upload the way on is one key press away: the Annotator link takes the focus
+    afterRenderEffect(() => this.next()?.nativeElement.focus());
+  }
 
   ngOnInit(): void {
     void this.refresh();
@@ -39,7 +54,8 @@ export class PartsComponent implements OnInit {
     try {
       this.parts.set(await this.service.list());
     } catch (e) {
-      this.listError.set(errorText(e));
+      this.parts.set([]);
+      this.listError.set(e);
     } finally {
       this.loading.set(false);
     }
@@ -53,16 +69,30 @@ export class PartsComponent implements OnInit {
     const input = event.target as HTMLInputElement;
     const file = input.files?.[0];
     input.value = '';
-    if (!file) return;
+    if (file) await this.send(file, false);
+  }
+
+  protected async replace(): Promise<void> {
+    const d = this.duplicate();
+    if (d) await this.send(d.file, true);
+  }
+
+  private async send(file: File, replace: boolean): Promise<void> {
     this.uploadError.set(null);
-    this.uploadDone.set(null);
-    this.upload.set({ stage: 'Uploading', fraction: 0 });
+    this.added.set(null);
+    this.duplicate.set(null);
+    this.deleted.set(null);
     try {
-      const added = await this.service.upload(file, file.name, (stage, fraction) => this.upload.set({ stage, fraction }));
-      this.uploadDone.set(`${file.name}: added ${added.map((a) => a.replace(/^.*[#/]/, '')).join(', ')}`);
-      await this.refresh();
+      const result = await this.service.upload(file, file.name, (p) => this.upload.set(p), { replace });
+      const labels = (parts: UploadedPart[]) => parts.map((p) => p.label).join(', ');
+      if (result.status === 'exists') {
+        this.duplicate.set({ fileName: file.name, file, labels: labels(result.existing), existing: result.existing });
+      } else {
+        await this.refresh();
+        this.added.set({ fileName: file.name, labels: labels(result.parts), iri: result.parts[0].iri });
+      }
     } catch (e) {
-      this.uploadError.set(`${file.name}: ${errorText(e)}`);
+      this.uploadError.set({ fileName: file.name, error: e });
     } finally {
       this.upload.set(null);
     }
@@ -70,13 +100,22 @@ export class PartsComponent implements OnInit {
 
   protected askDelete(part: PartSummary): void {
     this.deleteError.set(null);
+    this.deleted.set(null);
     this.toDelete.set(part);
     this.dialog().nativeElement.showModal();
   }
 
   protected cancelDelete(): void {
+    if (this.deleting()) return;
     this.dialog().nativeElement.close();
     this.toDelete.set(null);
+  }
+
+  /** A click on the backdrop (outside the dialog's box) closes it, as Escape does. */
+  protected onDialogClick(event: MouseEvent): void {
+    const box = this.dialog().nativeElement.getBoundingClientRect();
+    const inside = event.clientX >= box.left && event.clientX <= box.right && event.clientY >= box.top && event.clientY <= box.bottom;
+    if (event.target === this.dialog().nativeElement && !inside) this.cancelDelete();
   }
 
   protected async confirmDelete(): Promise<void> {
@@ -86,11 +125,14 @@ export class PartsComponent implements OnInit {
     this.deleteError.set(null);
     try {
       await this.service.delete(part.iri);
+      this.deleting.set(false);
       this.dialog().nativeElement.close();
       this.toDelete.set(null);
+      if (this.added()?.iri === part.iri) this.added.set(null);
       await this.refresh();
+      this.deleted.set(`Deleted ${part.label}.`);
     } catch (e) {
-      this.deleteError.set(errorText(e));
+      this.deleteError.set(e);
     } finally {
       this.deleting.set(false);
     }
@@ -100,3 +142,4 @@ export class PartsComponent implements OnInit {
     return Math.round((f ?? 0) * 100);
   }
 }
+

@@ -1,5 +1,5 @@
 import { Injectable, inject } from '@angular/core';
-import { KbError } from '../sparql/kb-error';
+import { KbError, endPosition } from '../sparql/kb-error';
 import { KnowledgeBase } from '../sparql/knowledge-base.service';
 import { QueryFiles } from '../sparql/query-files.service';
 import { appendValues, bool, fillValues, iri, localName, num, str } from '../sparql/sparql-text';
@@ -23,46 +23,135 @@ export function contentTypeOf(fileName: string): string | undefined {
   }
 }
 
-/** The part library's store operations: list, upload (via a temporary graph), delete. */
+/** A part of an upload: its IRI and label (from the file). */
+export interface UploadedPart {
+  iri: string;
+  label: string;
+}
+
+/** How an upload ended: added, or refused because its part is already in the store (nothing changed). */
+export type UploadResult = { status: 'added'; parts: UploadedPart[] } | { status: 'exists'; parts: UploadedPart[]; existing: UploadedPart[] };
+
+/** One stage of an upload as the progress display names it ("Step 2 of 4: Uploading"). */
+export interface UploadProgress {
+  stage: string;
+  step: number;
+  steps: number;
+  fraction?: number;
+}
+
+/** RDF ready to send: what a conversion stage (e.g. STEP → OntoBREP Turtle) hands to the upload. */
+export interface PreparedFile {
+  body: Blob;
+  contentType: string;
+  fileName: string;
+}
+
+/**
+ * The part library's store operations: list, upload (via a temporary graph), delete. The
+ * list is kept for a moment, so the Annotator and the Planner opened from it know a part's
+ * label and annotated flag without asking again.
+ */
 @Injectable({ providedIn: 'root' })
 export class PartsService {
   private readonly kb = inject(KnowledgeBase);
   private readonly files = inject(QueryFiles);
+  private cached?: { at: number; parts: Promise<PartSummary[]> };
 
   async list(): Promise<PartSummary[]> {
-    const r = await this.kb.query(await this.files.get('parts/list.rq'), 'Loading the parts');
-    return r.results.bindings.map((b) => ({
+    const parts = this.kb.query(await this.files.get('parts/list.rq'), 'Loading the parts').then((r) => r.results.bindings.map((b) => ({
       iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!),
       faceCount: num(b, 'faceCount') ?? 0, conditionCount: num(b, 'conditionCount') ?? 0,
       annotated: bool(b, 'annotated') ?? false,
-    }));
+    })));
+    this.cached = { at: Date.now(), parts };
+    parts.catch(() => (this.cached = undefined));
+    return parts;
+  }
+
+  /** One part from the list (fetched again when older than a few seconds); undefined when the store has no such part. */
+  async summary(partIri: string): Promise<PartSummary | undefined> {
+    const fresh = this.cached && Date.now() - this.cached.at < 5000;
+    const parts = fresh ? await this.cached!.parts : await this.list();
+    return parts.find((p) => p.iri === partIri);
+  }
+
+  /** After an annotation: the cached list knows the part is annotated now. */
+  markAnnotated(partIri: string, conditionCount: number): void {
+    void this.cached?.parts.then((parts) => {
+      const p = parts.find((x) => x.iri === partIri);
+      if (p) Object.assign(p, { annotated: conditionCount > 0, conditionCount });
+    });
+  }
+
+  /** The RDF to upload: today the file itself by its extension; the place for a conversion stage (STEP). */
+  async prepare(file: Blob, fileName: string): Promise<PreparedFile> {
+    const contentType = contentTypeOf(fileName);
+    if (!contentType) throw new KbError(`unknown file type; upload .ttl (Turtle), .owl/.rdf (RDF/XML) or .jsonld (JSON-LD)`, 415);
+    return { body: file, contentType, fileName };
   }
 
   /**
-   * Uploads an RDF file into a temporary named graph, checks that it holds an OntoBREP
-   * part, then moves it into the default graph; otherwise drops the graph (store unchanged).
-   * Resolves to the IRIs of the parts it added.
+   * Uploads an RDF file into a temporary named graph, checks that it holds an OntoBREP part
+   * that is not in the store yet, then moves it into the default graph; otherwise drops the
+   * graph (store unchanged). `replace: true` first deletes the parts of the file that are
+   * already in the store (their conditions and flags go with them).
    */
-  async upload(file: Blob, fileName: string, onProgress: (stage: string, fraction?: number) => void): Promise<string[]> {
-    const type = contentTypeOf(fileName);
-    if (!type) throw new KbError(`unknown file type; upload .ttl (Turtle), .owl/.rdf (RDF/XML) or .jsonld (JSON-LD)`, 415);
+  async upload(file: Blob, fileName: string, onProgress: (p: UploadProgress) => void, options: { replace?: boolean } = {}): Promise<UploadResult> {
+    const steps = options.replace ? 5 : 4;
+    let step = 0;
+    const stage = (name: string, fraction?: number, advance = true) => {
+      if (advance) step += 1;
+      onProgress({ stage: name, step, steps, fraction });
+    };
+    stage('Reading the file');
+    const prepared = await this.prepare(file, fileName);
+    // the shapes in the store before this upload (the temporary graph is part of the default graph of many stores)
+    const before = this.kb.query(await this.files.get('parts/shaped-objects.rq'), 'Reading the store')
+      .then((r) => new Set(r.results.bindings.map((b) => str(b, 'object')!)));
     const graph = `urn:upload:${crypto.randomUUID()}`;
-    onProgress('Uploading', 0);
-    await this.kb.upload(file, type, graph, (f) => onProgress('Uploading', f));
+    stage('Uploading', 0);
+    const stored = await before;
     try {
-      onProgress('Checking the file for OntoBREP parts');
+      await this.kb.upload(prepared.body, prepared.contentType, graph, (f) => stage('Uploading', f, false));
+    } catch (e) {
+      throw await this.withEndPosition(e, prepared.body);
+    }
+    try {
+      stage('Checking the file for OntoBREP parts');
       const r = await this.kb.query(appendValues(await this.files.get('parts/uploaded-objects.rq'), '?graph', [iri(graph)]), 'Checking the upload');
-      const parts = r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0).map((b) => str(b, 'object')!);
+      const parts = r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0)
+        .map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!) }));
       if (parts.length === 0) {
         throw new KbError(`the file is valid RDF but holds no OntoBREP part (no object with smerobotics:shape and faces); nothing was added`, 422);
       }
-      onProgress('Adding the part to the store');
+      const existing = parts.filter((p) => stored.has(p.iri));
+      if (existing.length && !options.replace) {
+        await this.discard(graph);
+        return { status: 'exists', parts, existing };
+      }
+      if (existing.length) {
+        stage('Removing the stored version');
+        // the stored copy goes first; then the file is sent again, since deleting reaches into every graph
+        await this.discard(graph);
+        for (const p of existing) await this.delete(p.iri);
+        await this.kb.upload(prepared.body, prepared.contentType, graph);
+      }
+      stage('Adding the part to the store');
       await this.kb.update(fillValues(await this.files.get('parts/accept-upload.ru'), '?graph', [iri(graph)]), 'Adding the part', { infer: false });
-      return parts;
+      this.cached = undefined;
+      return { status: 'added', parts };
     } catch (e) {
       await this.discard(graph);
       throw e;
     }
+  }
+
+  /** "Unexpected end of file" without a position: the end of the file is the position. */
+  private async withEndPosition(e: unknown, body: Blob): Promise<unknown> {
+    if (!(e instanceof KbError) || e.line !== undefined || !e.atEndOfInput || body.size > 64 * 1024 * 1024) return e;
+    const { line, column } = endPosition(await body.text());
+    return e.at(line, column);
   }
 
   private async discard(graph: string): Promise<void> {
@@ -74,6 +163,7 @@ export class PartsService {
   }
 
   async delete(partIri: string): Promise<void> {
+    this.cached = undefined;
     await this.kb.update(fillValues(await this.files.get('parts/delete.ru'), '?object', [iri(partIri)]), 'Deleting the part');
   }
 }

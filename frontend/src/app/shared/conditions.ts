@@ -83,12 +83,21 @@ export function humanize(name: string): string {
   return words.charAt(0).toUpperCase() + words.slice(1);
 }
 
-export function faceLabel(faces: string[]): string {
-  return faces.map(localName).sort((a, b) => a.localeCompare(b, 'en', { numeric: true })).join(' + ');
+/** "Face 1 + Face 2": the faces' names as an operator reads them, in natural order. */
+export function faceLabel(faces: readonly string[]): string {
+  return faces.map(faceName).sort((a, b) => a.localeCompare(b, 'en', { numeric: true })).join(' + ');
 }
 
+/** "Face12" → "Face 12" (the same rule as the 3D view's hover label). */
+export function faceName(faceIri: string): string {
+  return localName(faceIri).replace(/([A-Za-z])(\d)/g, '$1 $2');
+}
+
+/** One number format for measures: at most two decimals, no trailing zeros (17, 8.5, 706.86). */
 export function formatNumber(v: number, digits = 2): string {
-  return Number.isInteger(v) ? String(v) : v.toFixed(digits);
+  if (!Number.isFinite(v)) return String(v);
+  const rounded = Number(v.toFixed(digits));
+  return String(Object.is(rounded, -0) ? 0 : rounded);
 }
 
 export function paramText(params: ConditionParams): string[] {

@@ -20,15 +20,20 @@ export class KnowledgeBase implements Sparql {
     return this.settings.storeUrl();
   }
 
-  async query(text: string, what = 'Query', options: { infer?: boolean } = {}): Promise<SparqlResults> {
+  /** `options.at`: another endpoint than the saved one (Settings tests the URL as typed). */
+  async query(text: string, what = 'Query', options: { infer?: boolean; at?: string } = {}): Promise<SparqlResults> {
     const body = new URLSearchParams({ query: text });
     if (options.infer === false) body.set('infer', 'false');
-    const r = await this.send(this.url, {
+    const r = await this.send(options.at ?? this.url, {
       method: 'POST',
       headers: { 'Content-Type': 'application/x-www-form-urlencoded', Accept: 'application/sparql-results+json' },
       body,
     }, what);
-    return (await r.json()) as SparqlResults;
+    try {
+      return (await r.json()) as SparqlResults;
+    } catch {
+      throw new KbError(`${what}: the answer is not SPARQL JSON results; is this the URL of a SPARQL endpoint (…/repositories/<id>)?`, r.status);
+    }
   }
 
   async update(text: string, what = 'Update', options: { infer?: boolean } = {}): Promise<void> {

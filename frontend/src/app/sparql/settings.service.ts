@@ -9,7 +9,9 @@ export class SettingsService {
   readonly storeUrl = signal(read());
 
   setStoreUrl(url: string): void {
-    const clean = url.trim().replace(/\/+$/, '') || DEFAULT_STORE_URL;
+    const clean = cleanStoreUrl(url);
+    const problem = storeUrlProblem(clean);
+    if (problem) throw new Error(problem);
     this.storeUrl.set(clean);
     try {
       if (clean === DEFAULT_STORE_URL) localStorage.removeItem(KEY);
@@ -18,6 +20,26 @@ export class SettingsService {
       /* storage disabled: keep it for this session */
     }
   }
+}
+
+/** Trimmed, without trailing slashes; empty means the default. */
+export function cleanStoreUrl(url: string): string {
+  return url.trim().replace(/\/+$/, '') || DEFAULT_STORE_URL;
+}
+
+/** Why a store URL cannot be used, or null: an http(s) URL, or a path on this page's origin ("/repositories/kb"). */
+export function storeUrlProblem(url: string): string | null {
+  if (/^\/(?!\/)/.test(url)) return null;
+  let parsed: URL;
+  try {
+    parsed = new URL(url);
+  } catch {
+    return `"${url}" is not a URL: enter an http:// or https:// address (e.g. http://localhost:7200/repositories/kb) or a path such as /repositories/kb`;
+  }
+  if (parsed.protocol !== 'http:' && parsed.protocol !== 'https:') {
+    return `"${url}" is not an http(s) URL: the store is reached over HTTP (http:// or https://)`;
+  }
+  return null;
 }
 
 function read(): string {

@@ -1,0 +1,56 @@
+// Test set-up straight against the real store (the same sparql/ files the GUI sends), so each
+// test makes the state it needs and does not depend on the order of the tests.
+import { readFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { boxTurtle } from './parts';
+
+const base = () => process.env['E2E_BASE_URL']!;
+const here = dirname(fileURLToPath(import.meta.url));
+const sparql = (path: string) => readFileSync(join(here, '..', '..', 'sparql', path), 'utf8');
+export const G = 'http://kb.local/rest/kb/bd-thesis-dev.owl#';
+export const SCHUNK = 'http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox';
+
+async function post(path: string, body: string, type: string): Promise<void> {
+  const r = await fetch(base() + '/repositories/kb' + path, { method: 'POST', headers: { 'Content-Type': type }, body });
+  if (!r.ok) throw new Error(`${path}: ${r.status} ${await r.text()}`);
+}
+
+export const update = (text: string) => post('/statements', text, 'application/sparql-update');
+
+/** A box part `grasp:<name>` (faces `…/cad/e2e-<name>.owl#Face1..6`: 1 z=0, 2 z=top, 3 x=0, 4 x=max, 5 y=0, 6 y=max). */
+export interface Box {
+  iri: string;
+  label: string;
+  face(n: number): string;
+}
+
+export async function addBox(name: string, label = `E2E ${name}`, size: [number, number, number] = [30, 20, 10]): Promise<Box> {
+  await deletePart(G + name);
+  await post('/statements', boxTurtle(name, label, size), 'text/turtle');
+  const ns = `http://kb.local/rest/kb/cad/e2e-${name.toLowerCase()}.owl#`;
+  return { iri: G + name, label, face: (n) => `${ns}Face${n}` };
+}
+
+export async function deletePart(iri: string): Promise<void> {
+  await update(sparql('parts/delete.ru').replace(/VALUES \?object \{\s*\}/g, `VALUES ?object { <${iri}> }`));
+}
+
+/** Sets exactly these faces of the part noGrasp (annotation/no-grasp.ru). */
+export async function setNoGrasp(faces: string[], flagged: string[]): Promise<void> {
+  const rows = faces.map((f) => `(<${f}> ${flagged.includes(f)})`).join(' ');
+  await update(sparql('annotation/no-grasp.ru').replace(/VALUES \(\?face \?noGrasp\) \{\s*\}/g, `VALUES (?face ?noGrasp) { ${rows} }`));
+}
+
+/** Runs the annotation sequence on one part, as the Annotator does. */
+export async function annotate(iri: string): Promise<void> {
+  const files = ['00-remove-stale-conditions.ru', '10-planar-faces.ru', '20-cylindrical-faces.ru'];
+  for (const f of files) {
+    const text = sparql('annotation/' + f).replace(/^([ \t]*)#@restrict \?object[ \t]*$/gm, `$1VALUES ?object { <${iri}> }`);
+    await post('/statements?infer=false', text, 'application/sparql-update');
+  }
+}
+
+export function boxFaces(box: Box): string[] {
+  return [1, 2, 3, 4, 5, 6].map((n) => box.face(n));
+}

@@ -1,0 +1,31 @@
+import { ChangeDetectionStrategy, Component, computed, input, output } from '@angular/core';
+import { RouterLink } from '@angular/router';
+import { KbError, errorText } from '../sparql/kb-error';
+
+/** Where the operator acted, a failed store request: the message, a retry, and where to fix the store URL. */
+@Component({
+  selector: 'app-store-error',
+  imports: [RouterLink],
+  changeDetection: ChangeDetectionStrategy.OnPush,
+  template: `
+    <div class="error" role="alert">
+      <span>{{ prefix() }}{{ text() }}</span>
+      @if (storeProblem()) { <span> · <a routerLink="/settings">Check the store URL in Settings</a></span> }
+      @if (retryable()) { <button type="button" class="retry" (click)="retry.emit()">Retry</button> }
+    </div>
+  `,
+  styles: `.retry { margin-left: 8px; padding: 2px 10px; } a { color: var(--danger); font-weight: 600; }`,
+})
+export class StoreErrorComponent {
+  readonly error = input.required<unknown>();
+  readonly retryable = input(false);
+  /** what the error is about, e.g. the uploaded file's name */
+  readonly prefix = input('');
+  readonly retry = output<void>();
+  protected readonly text = computed(() => errorText(this.error()));
+  /** unreachable, refused, failing or timed out: the store, not the operator's input */
+  protected readonly storeProblem = computed(() => {
+    const e = this.error();
+    return e instanceof KbError && (e.status === 0 || e.status >= 500 || e.status === 404 || e.status === 403);
+  });
+}
