@@ -1,9 +1,14 @@
-// GUI benchmark (not a test): a 100,000-triangle OntoBREP part from the store to the first
-// rendered frame in headless chromium, against three.js's STLLoader on a binary STL of the
-// same triangles in the same browser run. Targets: <= 2 s and <= 4x STLLoader.
+// GUI benchmark (not a test), in headless chromium against the real server:
+// - opening a part as an operator does: the click on "Annotate" in the part list to the 3D
+//   view's first frame with the part, for the 12-triangle CubeBlock (target <= 0.5 s) and a
+//   100,000-triangle part (target <= 2 s); the store's answers to the two brep queries, as the
+//   browser saw them, are the baseline of the same run;
+// - the 100,000-triangle part from the BrepService.load call to the first frame, against
+//   three.js's STLLoader on a binary STL of the same triangles (target <= 4x).
 //   npm run bench:gui        (root)   or   npm run bench   (frontend/)
-// Needs kb-plugin/target/kb-server.jar and the built GUI (frontend/dist/browser); starts the
-// server on a free port with a temporary DATA_DIR.
+// Needs kb-plugin/target/kb-server.jar and the built GUI (frontend/dist/browser, or
+// BENCH_STATIC_DIR); starts the server on a free port with a temporary DATA_DIR.
+// BENCH_TRACE=file.json writes CDP performance traces of the last openings (file.json: the cube, file-100k.json).
 import { build } from 'esbuild';
 import { chromium } from '@playwright/test';
 import { dirname, join } from 'node:path';
@@ -79,7 +84,9 @@ if (process.env.BENCH_TURTLE_OUT) {
   (await import('node:fs')).writeFileSync(process.env.BENCH_TURTLE_OUT, turtle);
   process.exit(0);
 }
-const server = await startServer();
+const server = await startServer(process.env.BENCH_STATIC_DIR || undefined);
+const CUBE = G + 'CubeBlock';
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 try {
   const t0 = Date.now();
   const up = await fetch(`${server.url}/repositories/kb/statements`, { method: 'POST', headers: { 'Content-Type': 'text/turtle' }, body: turtle });
@@ -104,9 +111,45 @@ try {
   const results = [];
   try {
     const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    // the click, as the page saw it
+    await page.addInitScript(() => document.addEventListener('click', () => performance.mark('bench-click'), { capture: true }));
+    const runs = Number(process.env.BENCH_RUNS ?? 3);
+    /** The part list, a moment to read it (the Annotator's code and a renderer get ready meanwhile), the click, the first frame. */
+    const open = async (iri, trace) => {
+      await page.goto(`${server.url}/parts`);
+      await page.locator(`tr[data-part="${iri}"]`).waitFor({ timeout: 60_000 });
+      await page.waitForTimeout(Number(process.env.BENCH_READ_MS ?? 1500));
+      if (trace) await browser.startTracing(page, { path: trace, categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline', 'v8.execute', 'disabled-by-default-v8.cpu_profiler', 'blink.user_timing'] });
+      await page.locator(`tr[data-part="${iri}"]`).getByRole('link', { name: 'Annotate' }).click();
+      await page.locator('app-part-viewer .viewer[data-rendered=true]').waitFor({ timeout: 120_000 });
+      if (trace) await browser.stopTracing();
+      return page.evaluate((iri) => {
+        const at = (n) => performance.getEntriesByName(n).at(-1)?.startTime ?? NaN;
+        const click = at('bench-click');
+        const start = at(`brep-load-start ${iri}`);
+        const queries = performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/repositories/kb') && e.startTime >= click);
+        const storeMs = Math.max(...queries.map((e) => e.duration));
+        return { totalMs: at('viewer-first-frame') - click, storeMs, loadStart: start - click, loaded: at(`brep-load-end ${iri}`) - click,
+          objects: at('viewer-objects') - click };
+      }, iri);
+    };
+    const opened = { cube: [], big: [] };
+    for (let i = 0; i < runs; i++) {
+      const cube = await open(CUBE, i === runs - 1 ? process.env.BENCH_TRACE : undefined);
+      const big = await open(PART, i === runs - 1 && process.env.BENCH_TRACE ? process.env.BENCH_TRACE.replace(/(\.json)?$/, '-100k.json') : undefined);
+      opened.cube.push(cube);
+      opened.big.push(big);
+      const line = (r) => `${r.totalMs.toFixed(0)} ms (shape requested at ${r.loadStart.toFixed(0)}, parsed at ${r.loaded.toFixed(0)}, `
+        + `in the view at ${r.objects.toFixed(0)} ms; longest store answer ${r.storeMs.toFixed(0)} ms)`;
+      console.log(`run ${i + 1}: click -> first frame: CubeBlock ${line(cube)}; 100k part ${line(big)}`);
+    }
+    const cubeMs = median(opened.cube.map((r) => r.totalMs)), cubeStore = median(opened.cube.map((r) => r.storeMs));
+    const bigMs = median(opened.big.map((r) => r.totalMs)), bigStore = median(opened.big.map((r) => r.storeMs));
+    console.log(`\nmedian of ${runs}, click -> first frame: CubeBlock ${(cubeMs / 1000).toFixed(2)} s (target <= 0.5 s; `
+      + `the store's longest answer ${cubeStore.toFixed(0)} ms = ${(cubeMs / cubeStore).toFixed(1)}x of it); 100k part ${(bigMs / 1000).toFixed(2)} s `
+      + `(target <= 2 s; the store's longest answer ${(bigStore / 1000).toFixed(2)} s = ${(bigMs / bigStore).toFixed(1)}x of it)\n`);
     await page.route('**/bench/stl-page.js', (r) => r.fulfill({ contentType: 'text/javascript', body: bundle.outputFiles[0].text }));
     await page.route('**/bench/part.stl', (r) => r.fulfill({ contentType: 'application/octet-stream', body: stl }));
-    const runs = Number(process.env.BENCH_RUNS ?? 3);
     for (let i = 0; i < runs; i++) {
       await page.goto(`${server.url}/parts/${encodeURIComponent(PART)}/annotate`);
       await page.locator('app-part-viewer .viewer[data-rendered=true]').waitFor({ timeout: 120_000 });
@@ -114,29 +157,30 @@ try {
         const start = performance.getEntriesByName(`brep-load-start ${iri}`)[0].startTime;
         const loaded = performance.getEntriesByName(`brep-load-end ${iri}`)[0].startTime;
         const frame = performance.getEntriesByName('viewer-first-frame')[0].startTime;
+        const deepLinkMs = frame; // from the navigation's start (a deep link or reload into the Annotator)
         // the two brep queries (faces.rq, triangles.rq) as the browser saw them
         const queries = performance.getEntriesByType('resource').filter((e) => e.name.endsWith('/repositories/kb') && e.startTime >= start);
         const storeMs = Math.max(...queries.map((e) => e.responseEnd)) - start;
         const m = (n) => (performance.getEntriesByName(n)[0]?.startTime ?? NaN) - start;
         const detail = `objects@${m('viewer-objects').toFixed(0)} render@${m('viewer-first-render-start').toFixed(0)} ` + queries.map((e) => `${(e.startTime - start).toFixed(0)}+${e.duration.toFixed(0)}ms ${(e.encodedBodySize / 1e6).toFixed(1)}MB`).join(', ');
-        return { loadMs: loaded - start, storeMs, totalMs: frame - start, detail };
+        return { loadMs: loaded - start, storeMs, totalMs: frame - start, deepLinkMs, detail };
       }, PART);
       await page.addScriptTag({ url: `${server.url}/bench/stl-page.js` });
       const stlResult = await page.evaluate((u) => window.runStlBench(u), `${server.url}/bench/part.stl`);
       results.push({ gui, stl: stlResult });
-      console.log(`run ${i + 1}: GUI store -> first frame ${gui.totalMs.toFixed(0)} ms (store answered after ${gui.storeMs.toFixed(0)} ms, parsed at ${gui.loadMs.toFixed(0)} ms; requests ${gui.detail}); `
+      console.log(`run ${i + 1}: deep link -> first frame ${gui.deepLinkMs.toFixed(0)} ms; GUI store -> first frame ${gui.totalMs.toFixed(0)} ms (store answered after ${gui.storeMs.toFixed(0)} ms, parsed at ${gui.loadMs.toFixed(0)} ms; requests ${gui.detail}); `
         + `STLLoader fetch + parse + frame ${stlResult.totalMs.toFixed(0)} ms (parse ${stlResult.parseMs.toFixed(0)} ms, ${stlResult.triangles} triangles)`);
     }
   } finally {
     await browser.close();
   }
-  const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
   const gui = median(results.map((r) => r.gui.totalMs));
   const stlMs = median(results.map((r) => r.stl.totalMs));
   const storeMs = median(results.map((r) => r.gui.storeMs));
   const clientMs = median(results.map((r) => r.gui.totalMs - r.gui.storeMs));
   console.log(`\nmedian of ${results.length}: GUI ${(gui / 1000).toFixed(2)} s (target <= 2 s), STLLoader ${(stlMs / 1000).toFixed(2)} s, `
     + `ratio ${(gui / stlMs).toFixed(1)}x (target <= 4x)`);
+  console.log(`  a deep link (reload) into the 100k part's Annotator: navigation start -> first frame ${(median(results.map((r) => r.gui.deepLinkMs)) / 1000).toFixed(2)} s`);
   console.log(`  of which the store's answers (faces.rq + triangles.rq) ${(storeMs / 1000).toFixed(2)} s; the GUI after the answers `
     + `(JSON, parse, first frame) ${(clientMs / 1000).toFixed(2)} s = ${(clientMs / stlMs).toFixed(1)}x STLLoader's fetch + parse + frame`);
 } finally {

@@ -63,3 +63,18 @@ describe('BrepOwlLoader.parse', () => {
     expect(cube.edges.geometry.getAttribute('position').count).toBe(48);
   });
 });
+
+describe('parseNumbers', () => {
+  it('reads the packed coordinates as Number does, exponents and signs included', async () => {
+    const { parseNumbers } = await import('./brep-owl-loader');
+    const samples = ['30.0', '-2.5', '1.0E1', '7.06858347E2', '-3.5e-3', '0', '+4', '123456.789012', '1e-30', '2.220446049250313E-16',
+      '12345678901234567890', 'NaN', '-0.0'];
+    const parsed = Array.from(parseNumbers(samples.join(' ')));
+    expect(parsed).toEqual(samples.map(Number));
+    expect(Array.from(parseNumbers(''))).toEqual([]);
+    expect(Array.from(parseNumbers(' 1  2 '))).toEqual([1, 2]);
+    // a random sample against Number, to the last bit
+    const texts = Array.from({ length: 2000 }, (_, i) => (((i * 7919) % 100003) / 37 - 1000).toFixed(i % 7));
+    expect(Array.from(parseNumbers(texts.join(' ')))).toEqual(texts.map(Number));
+  });
+});
