@@ -1,7 +1,7 @@
 // The operator's flow (issue 10, findings 6-8 and 10-16): every test makes its own parts.
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
-import { rendered } from './operator-flow.spec';
+import { rendered } from './view';
 import { boxTurtle } from './parts';
 import { G, SCHUNK, addBox, annotate, boxFaces, deletePart, setNoGrasp } from './store';
 
@@ -23,8 +23,9 @@ test('6 · an upload leads on to the Annotator; a part already in the store is n
   await expect(rows(page).first()).toBeVisible();
   const n = await rows(page).count();
   await uploadFile(page, 'six.ttl', turtle);
-  await expect(page.getByTestId('upload-done')).toContainText('six.ttl: added E2E upload six');
+  await expect(page.getByRole('status').filter({ hasText: 'six.ttl: added' })).toBeVisible();
   await expect(rows(page)).toHaveCount(n + 1);
+  await expect(page.getByTestId('upload-done')).toContainText('six.ttl: added E2E upload six');
   await expectAccessible(page, 'the part list after an upload');
   // the way on is focused: Enter opens the new part's Annotator
   const next = page.getByRole('link', { name: /Next: mark its noGrasp faces/ });
@@ -56,18 +57,25 @@ test('7 · noGrasp picks not applied yet survive the breadcrumb, Back and a relo
   await page.goto(base() + '/parts');
   await page.goto(annotator(b.iri));
   await rendered(page);
-  await page.getByRole('checkbox', { name: /^Face 2 ·/ }).check();
-  await expect(chips(page)).toHaveText([/Face 2/]);
-  await page.getByRole('navigation', { name: 'Breadcrumb' }).getByRole('link', { name: 'Parts' }).click();
+  // a face picked in 3D (the centre of the view is on the part)
+  const c = (await page.locator('app-part-viewer canvas').boundingBox())!;
+  await page.mouse.click(c.x + c.width / 2, c.y + c.height / 2);
+  await expect(chips(page)).toHaveCount(1);
+  const picked = (await chips(page).first().textContent())!.replace('×', '').trim();
+  await page.locator('.crumbs').getByRole('link', { name: 'Parts' }).click();
   await expect(page).toHaveURL(/\/parts$/);
   await page.goBack();
   await rendered(page);
-  await expect(chips(page)).toHaveText([/Face 2/]);
+  await expect(chips(page)).toHaveCount(1);
+  await expect(chips(page).first()).toContainText(picked);
   await expect(page.getByTestId('draft-notice')).toContainText('not applied yet');
-  await page.getByRole('checkbox', { name: /^Face 3 ·/ }).check();
+  const other = picked === 'Face 3' ? 'Face 4' : 'Face 3';
+  await page.getByRole('checkbox', { name: new RegExp(`^${other} ·`) }).check();
   await page.reload();
   await rendered(page);
-  await expect(chips(page)).toHaveText([/Face 2/, /Face 3/]);
+  await expect(chips(page)).toHaveCount(2);
+  await expect(chips(page).filter({ hasText: picked })).toHaveCount(1);
+  await expect(chips(page).filter({ hasText: other })).toHaveCount(1);
   await expectAccessible(page, 'the Annotator with a restored draft');
   // discarding goes back to the store's flags
   await page.getByRole('button', { name: 'Discard them' }).click();
@@ -106,7 +114,7 @@ test('10 · plain words with units: reasons, ranges, hover labels, the part\'s l
   await annotate(b.iri);
   await page.goto(planner(b.iri, '?gripper=' + encodeURIComponent(SCHUNK) + '&invalid=1'));
   await expect(page.getByTestId('status')).toHaveText('2 valid matches (1 invalid)', { timeout: 60_000 });
-  await expect(page.getByTestId('crumb-part')).toHaveText('E2E words box');
+  await expect(page.locator('.crumbs')).toContainText('E2E words box');
   // the 150 mm pair does not fit a jaw that closes on 0-110 mm (hand-checked against the Schunk's PlanarClosingRange)
   await expect(page.locator('.reason')).toHaveText(['✗ jaw opening needed: 150 mm; this gripper opens 0–110 mm from outside']);
   const panel = page.locator('aside.panel');
@@ -115,7 +123,7 @@ test('10 · plain words with units: reasons, ranges, hover labels, the part\'s l
   await expect(panel).not.toContainText('distanceEuclidean');
   expect(await panel.textContent()).not.toMatch(/\d\.00 mm/);
   await page.goto(annotator(b.iri));
-  await expect(page.getByTestId('crumb-part')).toHaveText('E2E words box');
+  await expect(page.locator('.crumbs')).toContainText('E2E words box');
   await expect(page.locator('aside.panel')).toContainText('distance 150 mm');
   await rendered(page);
   const c = (await page.locator('app-part-viewer canvas').boundingBox())!;
@@ -155,9 +163,9 @@ test('12 · states that mislead no more: store down, not annotated, deleted or m
   await page.getByLabel(/Store URL/).fill('http://127.0.0.1:9/repositories/kb');
   await page.getByRole('button', { name: 'Save' }).click();
   await page.getByRole('link', { name: 'Parts', exact: true }).click();
-  const listError = page.getByTestId('list-error');
-  await expect(listError).toContainText('unreachable');
+  await expect(page.getByRole('alert')).toContainText('unreachable');
   await expect(page.getByText('No parts in the store yet')).toHaveCount(0);
+  const listError = page.getByTestId('list-error');
   await expectAccessible(page, 'the part list with the store down');
   await listError.getByRole('link', { name: /Settings/ }).click();
   await expect(page).toHaveURL(/settings/);

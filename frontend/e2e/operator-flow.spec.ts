@@ -1,16 +1,13 @@
-import { Page, expect, test } from '@playwright/test';
+import { expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { boxTurtle } from './parts';
 import { pixelStats } from './pixels';
 import { SCHUNK, addBox, annotate, boxFaces, deletePart, setNoGrasp } from './store';
+import { rendered } from './view';
 
 const base = () => process.env['E2E_BASE_URL']!;
 const shots = 'test-results/screenshots';
 
-export async function rendered(page: Page) {
-  await expect(page.locator('app-part-viewer .viewer[data-rendered=true]')).toBeVisible();
-  await page.waitForTimeout(300);
-}
 
 test('operator flow: pick a cube, mark a face noGrasp, annotate, plan with the Schunk gripper', async ({ page }) => {
   const errors: string[] = [];

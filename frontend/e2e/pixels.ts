@@ -39,7 +39,7 @@ export async function pixelStats(page: Page, element: Locator, path?: string): P
 }
 
 /** Pixels of the view's own drawing (no overlays), read back from the WebGL canvas (preserveDrawingBuffer). */
-export async function canvasStats(page: Page): Promise<{ edge: number; yellow: number; red: number; orange: number; reddish: number }> {
+export async function canvasStats(page: Page): Promise<{ edge: number; yellow: number; red: number; orange: number; reddish: number; area: number }> {
   return page.evaluate(() => {
     const c = document.querySelector('app-part-viewer canvas') as HTMLCanvasElement;
     const t = document.createElement('canvas');
@@ -50,7 +50,7 @@ export async function canvasStats(page: Page): Promise<{ edge: number; yellow: n
     const d = ctx.getImageData(0, 0, t.width, t.height).data;
     const ratio = c.width / c.clientWidth;
     const strip = Math.ceil(3 * ratio), gizmo = Math.ceil(112 * ratio);
-    let edge = 0, yellow = 0, red = 0, orange = 0, reddish = 0;
+    let edge = 0, yellow = 0, red = 0, orange = 0, reddish = 0, area = 0;
     for (let y = 0; y < t.height; y++) {
       for (let x = 0; x < t.width; x++) {
         const i = (y * t.width + x) * 4;
@@ -59,13 +59,14 @@ export async function canvasStats(page: Page): Promise<{ edge: number; yellow: n
         const onEdge = x < strip || y < strip || x >= t.width - strip || y >= t.height - strip;
         const inGizmo = x < gizmo && y >= t.height - gizmo;
         if (onEdge && !inGizmo && !background) edge++;
+        if (!inGizmo && !background) area++; // the part's silhouette: grows when zoomed in
         if (r > 150 && g > r * 0.68 && g < r * 0.95 && b < r * 0.55) yellow++;
         if (r > 110 && g < r * 0.28 && b < r * 0.28) red++;
         if (r > 120 && r - b > 90 && g > r * 0.3 && g < r * 0.62) orange++;
         if (!inGizmo && r - g > 20 && r - b > 15) reddish++; // red seen through other faces (x-ray)
       }
     }
-    return { edge, yellow, red, orange, reddish };
+    return { edge, yellow, red, orange, reddish, area };
   });
 }
 

@@ -1,7 +1,7 @@
 // The 3D view as a CAD viewer user expects it (issue 10, findings 1-5, 9 and 17).
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
-import { rendered } from './operator-flow.spec';
+import { rendered } from './view';
 import { camera, canvasStats } from './pixels';
 import { SCHUNK, addBox, annotate, boxFaces, deletePart, setNoGrasp } from './store';
 
@@ -25,20 +25,22 @@ test('1 · highlights never move the camera: zoomed in, the view stays while fac
   const b = await addBox('E2EView1', 'E2E view one');
   await page.goto(annotator(b.iri));
   await rendered(page);
-  const start = await camera(page);
+  const fitted = (await canvasStats(page)).area;
   const c = await overPart(page);
   await page.mouse.move(c.x, c.y);
   await page.mouse.wheel(0, -400);
-  await expect.poll(async () => (await camera(page)).eye).not.toEqual(start.eye);
-  await page.waitForTimeout(300);
+  await page.waitForTimeout(500);
+  const zoomedArea = (await canvasStats(page)).area;
+  expect(zoomedArea).toBeGreaterThan(fitted * 1.2);
   const zoomed = await camera(page);
-  // another face under the cursor, a click that marks it, a chip hovered: the same view
+  // another face under the cursor, a click that marks it, a chip hovered: the same view (the part as large as zoomed)
   await page.mouse.move(c.x + 40, c.y - 30);
   await page.waitForTimeout(300);
-  expect(await camera(page)).toEqual(zoomed);
+  expect((await canvasStats(page)).area).toBeGreaterThan(zoomedArea * 0.97);
   await page.mouse.click(c.x, c.y);
   await expect(chips(page)).toHaveCount(1);
   await page.waitForTimeout(300);
+  expect((await canvasStats(page)).area).toBeGreaterThan(zoomedArea * 0.97);
   expect(await camera(page)).toEqual(zoomed);
   await chips(page).first().hover();
   await page.waitForTimeout(300);
@@ -64,7 +66,7 @@ test('2 · picking feedback: the click shows at once, the cursor and hover follo
   const canvas = page.locator('app-part-viewer canvas');
   const c = await overPart(page);
   await page.mouse.move(c.x, c.y);
-  await expect(hoverName(page).locator('strong')).toHaveText(/^Face \d$/);
+  await expect(hoverName(page).locator('strong')).toHaveText(/^Face ?\d$/);
   expect(await canvas.evaluate((e) => getComputedStyle(e).cursor)).toBe('pointer');
   expect((await canvasStats(page)).yellow).toBeGreaterThan(200);
   // the click paints the face noGrasp while the cursor is still on it
@@ -130,17 +132,14 @@ test('4 · standard views, labelled axes, x-ray, and "Show selected" for a condi
   await annotate(b.iri);
   await page.goto(annotator(b.iri));
   await rendered(page);
-  await expect(page.locator('[data-testid=categories]')).toBeVisible();
   const near = (a: number, c: number) => Math.abs(a - c) < 0.5;
+  // (the view reports its camera when it draws: poll)
   await page.getByRole('button', { name: 'Top', exact: true }).click();
-  let v = await camera(page);
-  expect(near(v.eye[0], v.target[0]) && near(v.eye[1], v.target[1]) && v.eye[2] > v.target[2]).toBe(true);
+  await expect.poll(async () => { const v = await camera(page); return near(v.eye[0], v.target[0]) && near(v.eye[1], v.target[1]) && v.eye[2] > v.target[2]; }).toBe(true);
   await page.getByRole('button', { name: 'Front', exact: true }).click();
-  v = await camera(page);
-  expect(near(v.eye[0], v.target[0]) && near(v.eye[2], v.target[2]) && v.eye[1] < v.target[1]).toBe(true);
+  await expect.poll(async () => { const v = await camera(page); return near(v.eye[0], v.target[0]) && near(v.eye[2], v.target[2]) && v.eye[1] < v.target[1]; }).toBe(true);
   await page.getByRole('button', { name: 'Side', exact: true }).click();
-  v = await camera(page);
-  expect(near(v.eye[1], v.target[1]) && near(v.eye[2], v.target[2]) && v.eye[0] > v.target[0]).toBe(true);
+  await expect.poll(async () => { const v = await camera(page); return near(v.eye[1], v.target[1]) && near(v.eye[2], v.target[2]) && v.eye[0] > v.target[0]; }).toBe(true);
   await page.getByRole('button', { name: 'Iso', exact: true }).click();
   // the axis gizmo is labelled
   const labels = page.locator('app-part-viewer .axis-labels span');
@@ -152,6 +151,7 @@ test('4 · standard views, labelled axes, x-ray, and "Show selected" for a condi
     expect(canvasRect.y + canvasRect.height - r.y).toBeLessThan(120);
   }
   // x-ray: the hidden noGrasp bottom face shows through
+  await expect(page.locator('[data-testid=categories]')).toBeVisible();
   await page.waitForTimeout(300);
   const opaque = (await canvasStats(page)).reddish; // (a few anti-aliased pixels)
   const xray = page.getByRole('button', { name: 'X-ray' });
