@@ -79,10 +79,17 @@ const maven = {
 const frontend = join(root, 'frontend');
 const npm = isWindows ? 'npm.cmd' : 'npm';
 
-/** Installs the GUI's dependencies when node_modules is missing (never downloads a browser). */
+/**
+ * Installs the GUI's dependencies when node_modules is missing or older than package-lock.json
+ * (a dependency was added since: npm writes node_modules/.package-lock.json on every install);
+ * never downloads a browser.
+ */
 async function frontendDeps() {
-  if (existsSync(join(frontend, 'node_modules', '.bin'))) return true;
-  console.log('Installing the GUI dependencies (first run)…');
+  const installed = join(frontend, 'node_modules', '.package-lock.json');
+  const lockFile = join(frontend, 'package-lock.json');
+  if (existsSync(join(frontend, 'node_modules', '.bin')) && existsSync(installed)
+    && (!existsSync(lockFile) || statSync(installed).mtimeMs >= statSync(lockFile).mtimeMs)) return true;
+  console.log('Installing the GUI dependencies (first run, or package-lock.json changed)…');
   const lock = existsSync(join(frontend, 'package-lock.json'));
   return (await exec(npm, [lock ? 'ci' : 'install', '--no-audit', '--no-fund'], {
     cwd: frontend, env: { ...process.env, PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD: '1' },
