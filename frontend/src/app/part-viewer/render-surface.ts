@@ -59,12 +59,16 @@ function compileShaders(renderer: WebGLRenderer): void {
   probe.disposeGeometry();
 }
 
-/** The Annotator's 3D view in a window of this size (its layout: 380 px panel, gaps, the header). */
+/** The size of the Annotator's 3D view in this window (its layout: a 380 px panel and a 16 px gap beside it, or stacked under 900 px). */
 function likelyViewSize(): { width: number; height: number } {
   const main = document.querySelector('main');
-  const w = main?.clientWidth ?? window.innerWidth, h = main?.clientHeight ?? window.innerHeight - 41;
-  if (window.innerWidth < 900) return { width: Math.max(w - 26, 1), height: Math.max(Math.round(window.innerHeight * 0.55) - 2, 318) };
-  return { width: Math.max(w - 40 - 380 - 16 - 2, 1), height: Math.max(h - 32 - 2, 558) };
+  const cs = main ? getComputedStyle(main) : undefined;
+  const px = (v: string | undefined) => parseFloat(v ?? '0') || 0;
+  const width = (main?.clientWidth ?? window.innerWidth) - px(cs?.paddingLeft) - px(cs?.paddingRight);
+  const height = (main?.clientHeight ?? window.innerHeight) - px(cs?.paddingTop) - px(cs?.paddingBottom);
+  const border = 2;
+  if (window.innerWidth < 900) return { width: Math.max(width - border, 1), height: Math.max(Math.round(window.innerHeight * 0.55), 320) - border };
+  return { width: Math.max(width - 380 - 16 - border, 1), height: Math.max(height, 560) - border };
 }
 
 /** Sets the size unless it is already that (assigning a canvas's width reallocates its buffers even when unchanged). */
