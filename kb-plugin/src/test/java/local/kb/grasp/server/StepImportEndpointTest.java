@@ -273,10 +273,18 @@ class StepImportEndpointTest {
     /** Deleting the parts of an imported assembly one by one: each takes its placements; the last leaves nothing of the file. */
     @Test
     void deletingTheImportedPartsLeavesNothingOfTheFile() throws Exception {
-        Map<String, String> objects = importAndUpload("assembly.step", "?name=" + ServerFixture.enc("Fixture to delete"));
-        String base = objects.values().stream().filter(o -> o.endsWith("#Base")).findFirst().orElseThrow();
-        String pin = objects.values().stream().filter(o -> o.endsWith("#Pin")).findFirst().orElseThrow();
-        String namespace = base.substring(0, base.indexOf('#'));
+        // a copy of the assembly file with a comment more: another file, so its own namespace (the
+        // same file would give the IRIs of the other assembly test's upload)
+        byte[] copy = new String(StepSamples.bytes("assembly.step"), StandardCharsets.ISO_8859_1)
+                .replaceFirst("ISO-10303-21;", "ISO-10303-21;\n/* the copy to delete */").getBytes(StandardCharsets.ISO_8859_1);
+        HttpResponse<String> r = f.send(HttpRequest.newBuilder(f.uri("/import/step")).header("Content-Type", "model/step")
+                .POST(HttpRequest.BodyPublishers.ofByteArray(copy)));
+        assertEquals(200, r.statusCode(), r.body());
+        assertEquals(204, f.upload("text/turtle", r.body()).statusCode());
+        String namespace = r.headers().firstValue("X-Import-Namespace").orElseThrow().replaceAll("#$", "");
+        String base = namespace + "#Base";
+        String pin = namespace + "#Pin";
+        assertEquals(List.of("1"), column(select("SELECT (COUNT(*) AS ?n) WHERE { <" + pin + "> a ?t }"), "n"), r.body().substring(0, 300));
         for (String part : List.of(base, pin)) {
             annotate(part);
         }
