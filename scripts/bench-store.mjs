@@ -117,7 +117,7 @@ export async function benchStore({ root, prismFile }) {
     const steps = {};
     steps.upload = await timed(() => post(`${kb}/statements?context=${encodeURIComponent(`<${graph}>`)}`, 'text/turtle', renamed('gui')));
     steps.check = await timed(() => query(`${sparql('parts/uploaded-objects.rq')}\nVALUES ?graph { <${graph}> }`));
-    steps.accept = await timed(() => update(sparql('parts/accept-upload.ru').split('VALUES ?graph { }').join(`VALUES ?graph { <${graph}> }`)));
+    steps.accept = await timed(() => update(sparql('parts/accept-upload.ru').split('<urn:upload:the-upload>').join(`<${graph}>`)));
     const gui = steps.upload + steps.check + steps.accept;
     const prismDelete = await timed(() => deletePart('http://example.org/bench/prism-gui#RegularPrism3000'));
 

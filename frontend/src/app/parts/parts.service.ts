@@ -2,7 +2,10 @@ import { Injectable, inject } from '@angular/core';
 import { KbError, endPosition } from '../sparql/kb-error';
 import { KnowledgeBase } from '../sparql/knowledge-base.service';
 import { QueryFiles } from '../sparql/query-files.service';
-import { appendValues, bool, fillValues, iri, localName, num, str } from '../sparql/sparql-text';
+import { appendValues, bool, fillValues, iri, localName, num, replaceIri, str } from '../sparql/sparql-text';
+
+/** The graph IRI parts/accept-upload.ru and parts/discard-upload.ru name, replaced with the upload's graph. */
+const UPLOAD_PLACEHOLDER = 'urn:upload:the-upload';
 
 export interface PartSummary {
   iri: string;
@@ -138,7 +141,7 @@ export class PartsService {
         await this.kb.upload(prepared.body, prepared.contentType, graph);
       }
       stage('Adding the part to the store');
-      await this.kb.update(fillValues(await this.files.get('parts/accept-upload.ru'), '?graph', [iri(graph)]), 'Adding the part', { infer: false });
+      await this.kb.update(replaceIri(await this.files.get('parts/accept-upload.ru'), UPLOAD_PLACEHOLDER, graph), 'Adding the part');
       this.cached = undefined;
       return { status: 'added', parts };
     } catch (e) {
@@ -156,7 +159,7 @@ export class PartsService {
 
   private async discard(graph: string): Promise<void> {
     try {
-      await this.kb.update(fillValues(await this.files.get('parts/discard-upload.ru'), '?graph', [iri(graph)]), 'Discarding the upload');
+      await this.kb.update(replaceIri(await this.files.get('parts/discard-upload.ru'), UPLOAD_PLACEHOLDER, graph), 'Discarding the upload');
     } catch {
       /* the original error matters more */
     }

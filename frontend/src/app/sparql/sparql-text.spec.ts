@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { appendValues, fillValues, iri, replaceSlot, restrict } from './sparql-text';
+import { appendValues, fillValues, iri, replaceIri, replaceSlot, restrict } from './sparql-text';
 
 const sparql = (p: string) => readFileSync(join(__dirname, '../../../../sparql', p), 'utf8');
 const O = 'http://kb.local/rest/kb/bd-thesis-dev.owl#CubeBlock';
@@ -15,9 +15,15 @@ describe('VALUES helpers on the real sparql/ files', () => {
   it('fills every empty VALUES block of delete.ru and both of no-grasp.ru', () => {
     const del = fillValues(sparql('parts/delete.ru'), '?object', [iri(O)]);
     expect(del).not.toMatch(/VALUES \?object \{\s*\}/);
-    expect(del.split(`VALUES ?object { <${O}> }`).length - 1).toBe(5);
+    expect(del.split(`VALUES ?object { <${O}> }`).length - 1).toBe(8); // 7 operations' blocks and the header comment
     const ng = fillValues(sparql('annotation/no-grasp.ru'), '(?face ?noGrasp)', ['(<urn:f> true)']);
     expect(ng.split('VALUES (?face ?noGrasp) { (<urn:f> true) }').length - 1).toBe(2);
+  });
+  it('names the upload graph in both operations of accept-upload.ru', () => {
+    const accept = replaceIri(sparql('parts/accept-upload.ru'), 'urn:upload:the-upload', 'urn:upload:1234');
+    expect(accept).not.toContain('urn:upload:the-upload');
+    expect(accept.split('<urn:upload:1234>').length - 1).toBe(3); // ADD, DROP and the header comment
+    expect(() => replaceIri('DROP ALL', 'urn:upload:the-upload', 'urn:upload:1')).toThrow();
   });
   it('appends a trailing VALUES, replaces $REPLACE$, refuses broken IRIs', () => {
     expect(appendValues('SELECT * {}', '(?a ?b)', ['(<x> <y>)'])).toBe('SELECT * {}\nVALUES (?a ?b) { (<x> <y>) }\n');

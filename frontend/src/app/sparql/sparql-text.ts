@@ -38,6 +38,13 @@ export function fillValues(text: string, vars: string, rows: string[]): string {
   return text.replace(block, `VALUES ${vars} { ${rows.join(' ')} }`);
 }
 
+/** Replaces every `<placeholder>` IRI (e.g. `<urn:upload:the-upload>` of parts/accept-upload.ru) with `<value>`. */
+export function replaceIri(text: string, placeholder: string, value: string): string {
+  const marked = iri(placeholder);
+  if (!text.includes(marked)) throw new Error(`no ${marked} in the update`);
+  return text.split(marked).join(iri(value));
+}
+
 /** Appends a trailing `VALUES vars { rows }` clause to a query. */
 export function appendValues(text: string, vars: string, rows: string[]): string {
   return `${text.trimEnd()}\nVALUES ${vars} { ${rows.join(' ')} }\n`;

@@ -80,6 +80,18 @@ public final class SparqlFiles {
         return text.replace(empty, "VALUES " + variables + " { " + String.join(" ", rows) + " }");
     }
 
+    /**
+     * Replaces every {@code <placeholder>} IRI with {@code <iri>}: for updates whose operations take an
+     * IRI, not a variable (ADD, DROP: {@code parts/accept-upload.ru} names {@code <urn:upload:the-upload>}).
+     */
+    public static String replaceIri(String text, String placeholder, String iri) {
+        String marked = iri(placeholder);
+        if (!text.contains(marked)) {
+            throw new IllegalArgumentException("no " + marked + " to replace");
+        }
+        return text.replace(marked, iri(iri));
+    }
+
     /** Appends a trailing VALUES clause to a query (SPARQL allows one after the query). */
     public static String appendValues(String query, String variables, List<String> rows) {
         return query.stripTrailing() + "\nVALUES " + variables + " { " + String.join(" ", rows) + " }\n";

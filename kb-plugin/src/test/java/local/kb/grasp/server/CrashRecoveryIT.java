@@ -77,7 +77,7 @@ class CrashRecoveryIT {
                 new Step("check the upload", "repositories/kb", "application/x-www-form-urlencoded",
                         "query=" + enc(SparqlFiles.appendValues(FILES.read("parts/uploaded-objects.rq"), "?graph", List.of("<urn:upload:crash-test>")))),
                 new Step("accept the upload", "repositories/kb/statements", "application/sparql-update",
-                        SparqlFiles.fillValues(FILES.read("parts/accept-upload.ru"), "?graph", List.of("<urn:upload:crash-test>"))));
+                        SparqlFiles.replaceIri(FILES.read("parts/accept-upload.ru"), "urn:upload:the-upload", "urn:upload:crash-test")));
         List<Step> annotation = new ArrayList<>();
         for (String file : FILES.annotationUpdates()) {
             annotation.add(new Step(file, "repositories/kb/statements", "application/sparql-update",
