@@ -87,6 +87,7 @@ export async function benchStore({ root, prismFile }) {
       await new Promise((r) => setTimeout(r, 200));
     }
     for (const name of Object.values(DEMO)) await annotate(GRASP + name);
+    await measure(); // a first round compiles the paths (the server runs with WARM_UP=off), not counted
     const small = await measure();
     const smallInfo = `${await parts()} parts, ${await size()} statements`;
 
