@@ -51,9 +51,9 @@ describe('grasp planning (grouping, validity, ranking)', () => {
     expect(statusLine(modes)).toBe('3 valid matches (0 invalid)');
     for (const m of modes) expect(m.score).toBeCloseTo(1 - 5 / 55, 12);
     expect(modes.map((m) => localName(m.condition))).toEqual([
-      'TwoParallelPlanarFacesOutwards_CubeBlock_Face1-Face2',
-      'TwoParallelPlanarFacesOutwards_CubeBlock_Face3-Face4',
-      'TwoParallelPlanarFacesOutwards_CubeBlock_Face5-Face6',
+      'TwoParallelPlanarFacesOutwards_Face1-Face2',
+      'TwoParallelPlanarFacesOutwards_Face3-Face4',
+      'TwoParallelPlanarFacesOutwards_Face5-Face6',
     ]);
     expect(modes[0].faces.map(localName)).toEqual(['Face1', 'Face2']);
   });
@@ -65,7 +65,7 @@ describe('grasp planning (grouping, validity, ranking)', () => {
     expect(last.valid).toBe(false);
     expect(last.score).toBeUndefined();
     expect(last.reasons).toEqual(['Face 1 is marked noGrasp (must not be touched)']);
-    expect(localName(modes[0].condition)).toBe('TwoParallelPlanarFacesOutwards_CubeBlock_Face3-Face4');
+    expect(localName(modes[0].condition)).toBe('TwoParallelPlanarFacesOutwards_Face3-Face4');
     // the invalid match is not scored
     expect(requests.get(RELATIVE)!.some((r) => r.includes('Face1-Face2'))).toBe(false);
   });

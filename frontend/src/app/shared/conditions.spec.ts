@@ -23,7 +23,7 @@ describe('geometric conditions for the Annotator', () => {
     const conditions = parseConditions(fixture('CubeBlock-schunk-face1-nograsp.plan.json').conditions.results.bindings);
     const flagged = conditions.filter((c) => c.noGraspFaces.length);
     expect(flagged.map((c) => c.iri.replace(/^.*#/, '')).sort()).toEqual([
-      'PlanarFaceOutwards_CubeBlock_Face1', 'TwoParallelPlanarFacesOutwards_CubeBlock_Face1-Face2',
+      'PlanarFaceOutwards_Face1', 'TwoParallelPlanarFacesOutwards_Face1-Face2',
     ]);
   });
 
