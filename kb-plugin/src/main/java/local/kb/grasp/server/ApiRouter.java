@@ -8,7 +8,7 @@ import java.io.IOException;
 import java.util.Set;
 import java.util.concurrent.atomic.AtomicInteger;
 
-/** The one HTTP handler: CORS, routing by path, and turning every failure into a clean answer. */
+/** The one HTTP handler: CORS, the cross-site guard, routing by path, and turning every failure into a clean answer. */
 final class ApiRouter implements HttpHandler {
     private static final String REPO = "/repositories/" + StoreConfig.REPOSITORY_ID;
 
@@ -19,6 +19,7 @@ final class ApiRouter implements HttpHandler {
     private final RepositoryInfoHandler info;
     private final StaticFilesHandler files;
     private final Set<String> corsOrigins;
+    private final CrossSiteGuard crossSite;
     private final AtomicInteger inFlight = new AtomicInteger();
 
     ApiRouter(Repository repository, StoreConfig config, StaticFilesHandler files) {
@@ -29,6 +30,7 @@ final class ApiRouter implements HttpHandler {
         this.info = new RepositoryInfoHandler(repository);
         this.files = files;
         this.corsOrigins = config.corsOrigins();
+        this.crossSite = new CrossSiteGuard(config);
     }
 
     @Override
@@ -36,6 +38,7 @@ final class ApiRouter implements HttpHandler {
         inFlight.incrementAndGet();
         try {
             boolean cors = applyCors(ex);
+            crossSite.check(ex);
             if (ex.getRequestMethod().equals("OPTIONS")) {
                 ex.getResponseHeaders().set("Allow", "GET, POST, PUT, DELETE, HEAD, OPTIONS");
                 if (cors) {

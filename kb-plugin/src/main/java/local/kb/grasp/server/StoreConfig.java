@@ -19,11 +19,16 @@ import java.util.function.Function;
  *                            it exists); {@code null} = serve the built-in status page
  * @param queryTimeoutSeconds limit per query/update ({@code QUERY_TIMEOUT_SECONDS}, default 30)
  * @param maxBodyBytes        request body limit ({@code MAX_BODY_BYTES}, default 64 MiB)
- * @param corsOrigins         origins answered with CORS headers ({@code CORS_ORIGINS}, comma separated)
+ * @param corsOrigins         origins answered with CORS headers and allowed to change the store
+ *                            ({@code CORS_ORIGINS}, comma separated)
  * @param threads             HTTP worker threads ({@code HTTP_THREADS}, default 8)
+ * @param allowedHosts        host names answered besides the bind address, {@code localhost} and IP addresses
+ *                            ({@code ALLOWED_HOSTS}, comma separated; {@code .example.org} = the domain and its
+ *                            subdomains, {@code *} = any), see {@link CrossSiteGuard}
  */
 public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDir, Path staticDir,
-                          int queryTimeoutSeconds, long maxBodyBytes, Set<String> corsOrigins, int threads) {
+                          int queryTimeoutSeconds, long maxBodyBytes, Set<String> corsOrigins, int threads,
+                          Set<String> allowedHosts) {
 
     public static final String REPOSITORY_ID = "kb";
     public static final int DEFAULT_PORT = 7200;
@@ -36,6 +41,7 @@ public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDi
         if (maxBodyBytes < 1) throw new IllegalArgumentException("MAX_BODY_BYTES must be >= 1");
         if (threads < 1) throw new IllegalArgumentException("HTTP_THREADS must be >= 1");
         corsOrigins = Set.copyOf(corsOrigins);
+        allowedHosts = Set.copyOf(allowedHosts);
     }
 
     /** System property of the same name first, then the environment variable. */
@@ -67,29 +73,34 @@ public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDi
         int timeout = intValue("QUERY_TIMEOUT_SECONDS", get.apply("QUERY_TIMEOUT_SECONDS"), 30);
         long maxBody = longValue("MAX_BODY_BYTES", get.apply("MAX_BODY_BYTES"), DEFAULT_MAX_BODY_BYTES);
         Set<String> cors = new LinkedHashSet<>();
-        String corsValue = get.apply("CORS_ORIGINS");
-        if (corsValue != null) {
-            Arrays.stream(corsValue.split(",")).map(String::trim).filter(s -> !s.isEmpty())
-                    .map(StoreConfig::stripTrailingSlash).forEach(cors::add);
-        }
+        list(get.apply("CORS_ORIGINS")).map(StoreConfig::stripTrailingSlash).forEach(cors::add);
         int threads = intValue("HTTP_THREADS", get.apply("HTTP_THREADS"), 8);
-        return new StoreConfig(host, port, dataDir, ontologies, staticDir, timeout, maxBody, cors, threads);
+        Set<String> hosts = new LinkedHashSet<>();
+        list(get.apply("ALLOWED_HOSTS")).map(h -> h.toLowerCase(java.util.Locale.ROOT)).forEach(hosts::add);
+        return new StoreConfig(host, port, dataDir, ontologies, staticDir, timeout, maxBody, cors, threads, hosts);
+    }
+
+    /** The non-empty, trimmed items of a comma-separated value (none when unset). */
+    private static java.util.stream.Stream<String> list(String value) {
+        if (value == null) return java.util.stream.Stream.empty();
+        return Arrays.stream(value.split(",")).map(String::trim).filter(s -> !s.isEmpty());
     }
 
     /** Defaults for tests: loopback, ephemeral port, the given data and ontology folders, no GUI files. */
     public static StoreConfig forTests(Path dataDir, Path ontologiesDir) {
-        return new StoreConfig(DEFAULT_HOST, 0, dataDir, ontologiesDir, null, 30, DEFAULT_MAX_BODY_BYTES, Set.of(), 8);
+        return new StoreConfig(DEFAULT_HOST, 0, dataDir, ontologiesDir, null, 30, DEFAULT_MAX_BODY_BYTES, Set.of(), 8, Set.of());
     }
 
-    public StoreConfig withHost(String h) { return new StoreConfig(h, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads); }
-    public StoreConfig withPort(int p) { return new StoreConfig(host, p, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads); }
-    public StoreConfig withDataDir(Path d) { return new StoreConfig(host, port, d, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads); }
-    public StoreConfig withOntologiesDir(Path o) { return new StoreConfig(host, port, dataDir, o, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads); }
-    public StoreConfig withStaticDir(Path s) { return new StoreConfig(host, port, dataDir, ontologiesDir, s, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads); }
-    public StoreConfig withQueryTimeoutSeconds(int t) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, t, maxBodyBytes, corsOrigins, threads); }
-    public StoreConfig withMaxBodyBytes(long m) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, m, corsOrigins, threads); }
-    public StoreConfig withCorsOrigins(Set<String> c) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, c, threads); }
-    public StoreConfig withThreads(int n) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, n); }
+    public StoreConfig withHost(String h) { return new StoreConfig(h, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
+    public StoreConfig withPort(int p) { return new StoreConfig(host, p, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
+    public StoreConfig withDataDir(Path d) { return new StoreConfig(host, port, d, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
+    public StoreConfig withOntologiesDir(Path o) { return new StoreConfig(host, port, dataDir, o, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
+    public StoreConfig withStaticDir(Path s) { return new StoreConfig(host, port, dataDir, ontologiesDir, s, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
+    public StoreConfig withQueryTimeoutSeconds(int t) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, t, maxBodyBytes, corsOrigins, threads, allowedHosts); }
+    public StoreConfig withMaxBodyBytes(long m) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, m, corsOrigins, threads, allowedHosts); }
+    public StoreConfig withCorsOrigins(Set<String> c) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, c, threads, allowedHosts); }
+    public StoreConfig withThreads(int n) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, n, allowedHosts); }
+    public StoreConfig withAllowedHosts(Set<String> a) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, a); }
 
     private static String orDefault(String v, String d) { return v == null ? d : v; }
 

@@ -22,13 +22,15 @@ class StoreConfigTest {
         assertEquals(64L * 1024 * 1024, c.maxBodyBytes());
         assertEquals(Set.of(), c.corsOrigins());
         assertEquals(8, c.threads());
+        assertEquals(Set.of(), c.allowedHosts());
     }
 
     @Test
     void fromValues() {
         Map<String, String> env = Map.of("HOST", "0.0.0.0", "PORT", "8080", "DATA_DIR", "/tmp/d",
                 "ONTOLOGIES_DIR", "/tmp/o", "STATIC_DIR", "/tmp/s", "QUERY_TIMEOUT_SECONDS", "5",
-                "MAX_BODY_BYTES", "1024", "CORS_ORIGINS", "http://a:1, http://b:2/ ,", "HTTP_THREADS", "3");
+                "MAX_BODY_BYTES", "1024", "CORS_ORIGINS", "http://a:1, http://b:2/ ,", "HTTP_THREADS", "3",
+                "ALLOWED_HOSTS", " kb.Lab.example, .robots.example ,");
         StoreConfig c = StoreConfig.from(env::get);
         assertEquals("0.0.0.0", c.host());
         assertEquals(8080, c.port());
@@ -39,6 +41,7 @@ class StoreConfigTest {
         assertEquals(1024, c.maxBodyBytes());
         assertEquals(Set.of("http://a:1", "http://b:2"), c.corsOrigins());
         assertEquals(3, c.threads());
+        assertEquals(Set.of("kb.lab.example", ".robots.example"), c.allowedHosts());
     }
 
     @Test
