@@ -5,6 +5,7 @@ import org.eclipse.rdf4j.query.MalformedQueryException;
 import org.eclipse.rdf4j.query.QueryEvaluationException;
 import org.eclipse.rdf4j.query.QueryInterruptedException;
 import org.eclipse.rdf4j.query.UpdateExecutionException;
+import org.eclipse.rdf4j.query.algebra.evaluation.ValueExprEvaluationException;
 import org.eclipse.rdf4j.repository.RepositoryException;
 import org.eclipse.rdf4j.rio.RDFParseException;
 import org.eclipse.rdf4j.rio.UnsupportedRDFormatException;
@@ -20,11 +21,24 @@ import java.util.regex.Pattern;
 
 /**
  * Turns exceptions into client answers: JSON {@code {"error": "...", "line": L, "column": C}} when the
- * client's Accept mentions JSON, plain text otherwise. Stack traces go to the server log only.
+ * client's Accept mentions JSON, plain text {@code "... (line L, column C)"} otherwise; the position is in the
+ * answer once (the GUI adds the JSON fields to the message). No Java exception text reaches a client: class
+ * names and stack traces go to the server log only.
  */
 final class ErrorResponses {
     private static final Logger LOG = Logger.getLogger(ErrorResponses.class.getName());
     private static final Pattern LINE_COLUMN = Pattern.compile("line (\\d+), column (\\d+)");
+    /** Positions as the parsers write them into messages: " [line 4, column 2]", " at line 3, column 1". */
+    private static final Pattern POSITION_TEXT = Pattern.compile(
+            "\\s*\\[line -?\\d+(?:, column -?\\d+)?]|\\s+at line \\d+, column \\d+|\\s*\\(line \\d+(?:, column \\d+)?\\)");
+    /** A Java exception class name, qualified or not, as in "java.lang.NumberFormatException: ...". */
+    private static final Pattern JAVA_EXCEPTION = Pattern.compile(
+            "\\b(?:[a-z_$][\\w$]*\\.)*([A-Z][\\w$]*(?:Exception|Error))\\b(?::\\s*)?");
+    /** Lines of a stack trace. */
+    private static final Pattern STACK_LINE = Pattern.compile(
+            "(?m)^\\s*(?:at [\\w$.<>/]+\\(.*\\)|\\.\\.\\. \\d+ more|Caused by:.*)\\s*$\\n?");
+    private static final Pattern NUMBER_INPUT = Pattern.compile("(?:[a-z_$][\\w$]*\\.)*NumberFormatException:\\s*For input string: \"([^\"]*)\"");
+    static final String NOTHING_CHANGED = "nothing was changed";
 
     private ErrorResponses() {
     }
@@ -32,6 +46,14 @@ final class ErrorResponses {
     /** Maps any failure of a request to an {@link ApiException} (logging unexpected ones). */
     static ApiException toApi(Throwable t, int timeoutSeconds) {
         if (t instanceof ApiException a) return a;
+        if (t instanceof Transactions.CommitFailedException) {
+            LOG.log(Level.SEVERE, "commit failed", t);
+            return new ApiException(500, "the store could not commit the change (details are in the server log)");
+        }
+        WellTypedSail.IllTypedLiteralException illTyped = find(t, WellTypedSail.IllTypedLiteralException.class);
+        if (illTyped != null) {
+            return new ApiException(400, "refused: " + illTyped.getMessage() + "; " + NOTHING_CHANGED);
+        }
         if (isTimeout(t)) {
             return new ApiException(503, "query exceeded the time limit of " + timeoutSeconds + " s");
         }
@@ -49,6 +71,14 @@ final class ErrorResponses {
         MalformedQueryException mq = find(t, MalformedQueryException.class);
         if (mq != null) return syntaxError("malformed SPARQL: ", mq.getMessage());
         boolean ioFault = find(t, IOException.class) != null;
+        NumberFormatException number = find(t, NumberFormatException.class);
+        ValueExprEvaluationException valueError = find(t, ValueExprEvaluationException.class);
+        if (!ioFault && (number != null || valueError != null)) {
+            // an expression met a value it cannot use (ABS("abc"^^xsd:double)); RDF4J may wrap it in a SailException
+            String what = number != null ? "NumberFormatException: " + number.getMessage() : valueError.getMessage();
+            String prefix = find(t, UpdateExecutionException.class) != null ? "update failed: " : "query evaluation failed: ";
+            return new ApiException(400, prefix + clientText(what, false));
+        }
         if (!ioFault && t instanceof UpdateExecutionException) {
             // RDF4J reports semantic update errors (e.g. CREATE of an existing graph) as SailException causes
             return new ApiException(400, "update failed: " + rootMessage(t));
@@ -76,6 +106,18 @@ final class ErrorResponses {
             return new ApiException(503, "query exceeded the time limit of " + timeoutSeconds + " s");
         }
         return toApi(t, timeoutSeconds);
+    }
+
+    /**
+     * Like {@link #toApi(Throwable, int, long)} for the failure of an update's evaluation (its transaction is
+     * rolled back): a 503 says so. Failures of the commit itself are not evaluation failures and never a 503.
+     */
+    static ApiException forUpdate(Throwable t, int timeoutSeconds, long startNanos) {
+        if (t instanceof Transactions.CommitFailedException) return toApi(t, timeoutSeconds);
+        ApiException a = toApi(t, timeoutSeconds, startNanos);
+        if (a.status != 503) return a;
+        return new ApiException(503, "the update exceeded the time limit of " + timeoutSeconds
+                + " s and was rolled back: " + NOTHING_CHANGED);
     }
 
     private static String rootMessage(Throwable t) {
@@ -112,17 +154,18 @@ final class ErrorResponses {
         try {
             String accept = ex.getRequestHeaders().getFirst("Accept");
             boolean json = accept != null && accept.toLowerCase(Locale.ROOT).contains("json");
+            String message = clientText(e.getMessage(), e.line >= 0);
             byte[] body;
             String type;
             if (json) {
-                StringBuilder sb = new StringBuilder("{\"error\": ").append(jsonString(e.getMessage()));
+                StringBuilder sb = new StringBuilder("{\"error\": ").append(jsonString(message));
                 if (e.line >= 0) sb.append(", \"line\": ").append(e.line);
                 if (e.column >= 0) sb.append(", \"column\": ").append(e.column);
                 body = sb.append("}\n").toString().getBytes(StandardCharsets.UTF_8);
                 type = "application/json; charset=UTF-8";
             } else {
-                String text = e.getMessage();
-                if (e.line >= 0 && !text.contains("line " + e.line)) {
+                String text = message;
+                if (e.line >= 0) {
                     text += " (line " + e.line + (e.column >= 0 ? ", column " + e.column : "") + ")";
                 }
                 body = (text + "\n").getBytes(StandardCharsets.UTF_8);
@@ -134,6 +177,28 @@ final class ErrorResponses {
             LOG.log(Level.FINE, "could not send the error response", io);
             ex.close();
         }
+    }
+
+    /**
+     * A message as a client may read it: without stack-trace lines and Java exception class names
+     * ({@code java.lang.NumberFormatException: For input string: "abc"} becomes {@code 'abc' is not a valid
+     * number}), and, when the answer carries the position in its own fields, without the position the parsers
+     * wrote into the text.
+     */
+    static String clientText(String message, boolean positionGiven) {
+        String m = message == null ? "" : message;
+        m = STACK_LINE.matcher(m).replaceAll("");
+        m = NUMBER_INPUT.matcher(m).replaceAll(r -> Matcher.quoteReplacement("'" + r.group(1) + "' is not a valid number"));
+        m = JAVA_EXCEPTION.matcher(m).replaceAll(r -> r.group(1).equals("NumberFormatException") ? "invalid number: " : "");
+        if (positionGiven) m = POSITION_TEXT.matcher(m).replaceAll("");
+        m = m.strip();
+        if (m.endsWith(":")) m = m.substring(0, m.length() - 1).strip();
+        return m.isEmpty() ? "the request failed (details are in the server log)" : m;
+    }
+
+    /** The message without the position text the parsers put into it (the position goes into its own fields). */
+    static String withoutPosition(String message) {
+        return message == null ? "" : POSITION_TEXT.matcher(message).replaceAll("").strip();
     }
 
     static String jsonString(String s) {

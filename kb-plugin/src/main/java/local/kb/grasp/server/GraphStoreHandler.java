@@ -8,8 +8,8 @@ import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
 import org.eclipse.rdf4j.rio.Rio;
 
-import java.io.ByteArrayInputStream;
 import java.io.IOException;
+import java.nio.charset.Charset;
 
 /**
  * SPARQL 1.1 Graph Store HTTP protocol under {@code /repositories/kb/rdf-graphs/}: indirect
@@ -72,10 +72,11 @@ final class GraphStoreHandler {
         RDFFormat format = Formats.parserFormat(type).orElseThrow(() -> Formats.unsupportedMediaType(type));
         byte[] body = Exchanges.readBody(ex, config.maxBodyBytes());
         String base = graph != null ? graph.stringValue() : Exchanges.requestUrl(ex);
+        Charset charset = Exchanges.charset(ex);
         boolean created = Transactions.write(repository, conn -> {
             boolean existed = exists(conn, graph);
             if (replace) conn.clear(graph);
-            conn.add(new ByteArrayInputStream(body), base, format, graph);
+            RdfDocuments.add(conn, body, charset, format, base, graph);
             return !existed;
         });
         Exchanges.noContent(ex, created ? 201 : 204);

@@ -53,7 +53,7 @@ public final class KnowledgeBaseServer implements AutoCloseable {
         Files.createDirectories(config.dataDir());
         NativeStore nativeStore = new NativeStore(config.dataDir().resolve(StoreConfig.REPOSITORY_ID).toFile(), "spoc,posc,cspo");
         nativeStore.setForceSync(true);
-        SailRepository repository = new SailRepository(new SchemaCachingRDFSInferencer(nativeStore));
+        SailRepository repository = new SailRepository(new WellTypedSail(new SchemaCachingRDFSInferencer(nativeStore)));
         repository.init();
         HttpServer http = null;
         ExecutorService workers = null;

@@ -3,7 +3,6 @@ package local.kb.grasp.server;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
-import org.eclipse.rdf4j.rio.RDFParseException;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -65,10 +64,12 @@ final class OntologyLoader {
     private static void load(RepositoryConnection conn, Path file) throws IOException {
         RDFFormat format = FORMATS.get(extension(file));
         if (extension(file).equals("owl") && !looksLikeXml(file)) format = RDFFormat.TURTLE;
-        try (InputStream in = Files.newInputStream(file)) {
-            conn.add(in, file.toUri().toString(), format);
-        } catch (RDFParseException e) {
-            throw new IOException("cannot load ontology " + file + ": " + e.getMessage(), e);
+        try {
+            // the same checks as an upload: UTF-8 text, literals valid for their datatypes
+            RdfDocuments.add(conn, Files.readAllBytes(file), StandardCharsets.UTF_8, format, file.toUri().toString());
+        } catch (ApiException e) {
+            String at = e.line < 0 ? "" : " (line " + e.line + (e.column < 0 ? "" : ", column " + e.column) + ")";
+            throw new IOException("cannot load ontology " + file + ": " + e.getMessage() + at, e);
         }
     }
 

@@ -19,7 +19,7 @@ final class RdfValues {
     static Resource resource(String name, String v) {
         if (v == null || v.isEmpty()) return null;
         try {
-            return NTriplesUtil.parseResource(v.trim(), VF);
+            return checked(name, NTriplesUtil.parseResource(v.trim(), VF));
         } catch (IllegalArgumentException e) {
             throw ApiException.badRequest("parameter '" + name + "' is not an N-Triples IRI or blank node: " + v);
         }
@@ -28,7 +28,7 @@ final class RdfValues {
     static IRI iri(String name, String v) {
         if (v == null || v.isEmpty()) return null;
         try {
-            return NTriplesUtil.parseURI(v.trim(), VF);
+            return checked(name, NTriplesUtil.parseURI(v.trim(), VF));
         } catch (IllegalArgumentException e) {
             throw ApiException.badRequest("parameter '" + name + "' is not an N-Triples IRI (<...>): " + v);
         }
@@ -37,10 +37,55 @@ final class RdfValues {
     static Value value(String name, String v) {
         if (v == null || v.isEmpty()) return null;
         try {
-            return NTriplesUtil.parseValue(v.trim(), VF);
+            return checked(name, NTriplesUtil.parseValue(v.trim(), VF));
         } catch (IllegalArgumentException e) {
             throw ApiException.badRequest("parameter '" + name + "' is not an N-Triples value: " + v);
         }
+    }
+
+    /** The value itself when it is not an IRI or a valid absolute one; else 400. */
+    private static <V extends Value> V checked(String name, V value) {
+        if (value instanceof IRI iri && !isAbsoluteIri(iri.stringValue())) throw invalidIri(name, "<" + iri.stringValue() + ">");
+        return value;
+    }
+
+    private static ApiException invalidIri(String name, String v) {
+        return ApiException.badRequest("parameter '" + name + "' is not an absolute IRI (a scheme such as http: or "
+                + "urn:, then no spaces, controls or any of <>\"{}|\\^`): " + v);
+    }
+
+    /**
+     * Whether {@code s} is an absolute IRI in the sense of RFC 3987: {@code scheme ":" rest}, the rest free of
+     * spaces, control characters and {@code <>"{}|\^`}, percent signs followed by two hex digits, at most one
+     * {@code #}. (Not a full grammar check: enough that nothing the store holds breaks a Turtle or SPARQL writer.)
+     */
+    static boolean isAbsoluteIri(String s) {
+        int colon = s.indexOf(':');
+        if (colon < 1 || !isAsciiLetter(s.charAt(0))) return false;
+        for (int i = 1; i < colon; i++) {
+            char c = s.charAt(i);
+            boolean ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '+' || c == '-' || c == '.';
+            if (!ok) return false;
+        }
+        boolean fragment = false;
+        for (int i = colon + 1; i < s.length(); i++) {
+            char c = s.charAt(i);
+            if (c <= 0x20 || (c >= 0x7f && c <= 0x9f) || "<>\"{}|\\^`".indexOf(c) >= 0) return false;
+            if (c == '%' && (i + 2 >= s.length() || !isHex(s.charAt(i + 1)) || !isHex(s.charAt(i + 2)))) return false;
+            if (c == '#') {
+                if (fragment) return false;
+                fragment = true;
+            }
+        }
+        return true;
+    }
+
+    private static boolean isAsciiLetter(char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
+    }
+
+    private static boolean isHex(char c) {
+        return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F');
     }
 
     /** The {@code context} parameters: "null" = the default graph; none = all graphs (empty array). */
@@ -58,11 +103,7 @@ final class RdfValues {
     static IRI graphIri(String v) {
         String s = v.trim();
         if (s.startsWith("<") && s.endsWith(">")) s = s.substring(1, s.length() - 1);
-        if (s.isEmpty() || !s.contains(":")) throw ApiException.badRequest("parameter 'graph' must be an absolute IRI: " + v);
-        try {
-            return VF.createIRI(s);
-        } catch (IllegalArgumentException e) {
-            throw ApiException.badRequest("parameter 'graph' must be an absolute IRI: " + v);
-        }
+        if (!isAbsoluteIri(s)) throw invalidIri("graph", v);
+        return VF.createIRI(s);
     }
 }

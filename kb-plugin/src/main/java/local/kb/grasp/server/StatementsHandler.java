@@ -11,8 +11,8 @@ import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
 import org.eclipse.rdf4j.rio.Rio;
 
-import java.io.ByteArrayInputStream;
 import java.io.IOException;
+import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
 
 /** {@code /repositories/kb/statements}: SPARQL update, RDF upload, statement export and removal. */
@@ -68,9 +68,10 @@ final class StatementsHandler {
         RDFFormat format = Formats.parserFormat(type).orElseThrow(() -> Formats.unsupportedMediaType(type));
         Resource[] contexts = RdfValues.contexts(p.all("context"));
         String base = p.first("baseURI") != null ? p.first("baseURI") : Exchanges.requestUrl(ex);
+        Charset charset = Exchanges.charset(ex);
         Transactions.write(repository, conn -> {
             if (replace) conn.clear(contexts);
-            conn.add(new ByteArrayInputStream(body), base, format, contexts);
+            RdfDocuments.add(conn, body, charset, format, base, contexts);
             return null;
         });
         Exchanges.noContent(ex, 204);
@@ -91,7 +92,7 @@ final class StatementsHandler {
                 return null;
             });
         } catch (RuntimeException e) {
-            throw ErrorResponses.toApi(e, timeout, start);
+            throw ErrorResponses.forUpdate(e, timeout, start);
         }
         Exchanges.noContent(ex, 204);
     }

@@ -100,4 +100,40 @@ class GraphStoreTest {
         assertEquals(415, f.send(HttpRequest.newBuilder(f.uri(service(G))).header("Content-Type", "image/png")
                 .PUT(HttpRequest.BodyPublishers.ofString("x"))).statusCode());
     }
+
+    @Test
+    void invalidGraphIrisAreRefused() throws Exception {
+        long before = f.size();
+        String[] invalid = {"http://example.org/a b", "urn:{x}", "<>", ":", "http://example.org/<x>", "urn:a#b#c",
+                "urn:100%", "1urn:x", "http://example.org/\"q\"", "urn:a|b", "urn:tab\tx"};
+        for (String g : invalid) {
+            for (String method : new String[]{"PUT", "POST", "DELETE", "GET"}) {
+                HttpRequest.Builder b = HttpRequest.newBuilder(f.uri(service(g))).header("Content-Type", "text/turtle");
+                b = method.equals("GET") || method.equals("DELETE") ? b.method(method, HttpRequest.BodyPublishers.noBody())
+                        : b.method(method, HttpRequest.BodyPublishers.ofString("<urn:a> <urn:p> 1 ."));
+                HttpResponse<String> r = f.send(b);
+                assertEquals(400, r.statusCode(), method + " " + g + ": " + r.body());
+                assertTrue(r.body().contains("parameter 'graph' is not an absolute IRI"), r.body());
+            }
+        }
+        // the statements endpoint's context parameter
+        for (String c : new String[]{"<urn:a b>", "<urn:{x}>", "<:>", "<urn:x%g1>"}) {
+            HttpResponse<String> r = f.post("/repositories/kb/statements?context=" + enc(c), "text/turtle", "<urn:a> <urn:p> 1 .", null);
+            assertEquals(400, r.statusCode(), c + ": " + r.body());
+            assertTrue(r.body().contains("parameter 'context' is not an absolute IRI"), r.body());
+        }
+        assertEquals(before, f.size());
+        assertEquals(400, f.get("/repositories/kb/statements?subj=" + enc("<urn:a b>"), null).statusCode());
+        assertEquals(400, f.get("/repositories/kb/size?context=" + enc("<urn:a b>"), null).statusCode());
+
+        // what IRIs may hold: non-ASCII letters, percent escapes, a query, one fragment
+        for (String g : new String[]{"urn:uuid:7d0e5c4e-1f1b-4b8a-9a63-2f5b1c3d9e01", "http://example.org/graphs/grün",
+                "http://example.org/a%20b?x=1#frag", "<urn:in-brackets>"}) {
+            assertEquals(201, put(g, "<urn:a> <urn:p> 1 .").statusCode(), g);
+            assertEquals(204, delete(g).statusCode(), g);
+        }
+        assertEquals(204, f.post("/repositories/kb/statements?context=" + enc("<urn:graph:ok>"), "text/turtle",
+                "<urn:a> <urn:p> 1 .", null).statusCode());
+        assertEquals(before + 1, f.size());
+    }
 }

@@ -62,9 +62,47 @@ class LimitsTest {
                       SELECT (COUNT(*) AS ?n) WHERE { ?a ?p ?b . ?c ?q ?d . ?e ?r ?g . ?h ?s ?i } }
                     """);
             assertEquals(503, r.statusCode(), r.body());
-            assertTrue(r.body().contains("query exceeded the time limit of 1 s"), r.body());
+            assertTrue(r.body().contains("the update exceeded the time limit of 1 s and was rolled back: nothing was changed"), r.body());
             assertEquals(before, f.size());
         }
+    }
+
+    @Test
+    void updateOverTheLimitIsRolledBackAndSaysSo() throws Exception {
+        try (ServerFixture f = new ServerFixture(c -> c.withQueryTimeoutSeconds(1))) {
+            loadManyTriples(f);
+            long before = f.size();
+            // RDF4J applies a modify's deletions and insertions while it iterates the WHERE clause: 400³ rows with
+            // a SHA-512 each take far longer than 1 s, and the first changes are made long before the limit
+            HttpResponse<String> r = f.update("""
+                    PREFIX ex: <http://example.org/test#>
+                    DELETE { ?a ex:value ?v } INSERT { ?a ex:seen ?h } WHERE {
+                      ?a ex:value ?v . ?c ex:value ?d . ?e ex:value ?g
+                      BIND(SHA512(CONCAT(STR(?v), STR(?d), STR(?g))) AS ?h) }
+                    """);
+            assertEquals(503, r.statusCode(), r.body());
+            assertEquals("{\"error\": \"the update exceeded the time limit of 1 s and was rolled back: nothing was changed\"}\n",
+                    r.body());
+            assertEquals(before, f.size());
+            HttpResponse<String> values = f.query("PREFIX ex: <http://example.org/test#> SELECT (COUNT(*) AS ?n) "
+                    + "WHERE { ?a ex:value ?v }", "text/csv");
+            assertEquals("n\r\n400\r\n", values.body());
+            assertEquals("false", f.query("PREFIX ex: <http://example.org/test#> ASK { ?a ex:seen ?h }", "text/plain").body().trim());
+        }
+    }
+
+    @Test
+    void aFailedCommitIsNeverA503() {
+        // even when the limit has long passed: the work was done, its commit failed; the client must not read
+        // "rolled back, nothing changed" into it
+        long longAgo = System.nanoTime() - 60_000_000_000L;
+        ApiException e = ErrorResponses.forUpdate(new Transactions.CommitFailedException(
+                new org.eclipse.rdf4j.repository.RepositoryException("disk full")), 1, longAgo);
+        assertEquals(500, e.status);
+        assertEquals("the store could not commit the change (details are in the server log)", e.getMessage());
+        ApiException evaluation = ErrorResponses.forUpdate(new org.eclipse.rdf4j.query.UpdateExecutionException(
+                "iteration has been closed"), 1, longAgo);
+        assertEquals(503, evaluation.status);
     }
 
     @Test

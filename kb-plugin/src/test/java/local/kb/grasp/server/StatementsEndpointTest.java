@@ -98,8 +98,8 @@ class StatementsEndpointTest {
                 """);
         assertEquals(400, r.statusCode(), r.body());
         assertTrue(r.headers().firstValue("Content-Type").orElse("").startsWith("application/json"));
-        assertTrue(r.body().contains("\"line\": 4"), r.body());
-        // (RDF4J's Turtle parser knows the line only; RDF/XML gives the column too: see below)
+        // "ex:c ex:p ;": the ';' stands where the object should be, column 11
+        assertTrue(r.body().contains("\"line\": 4, \"column\": 11"), r.body());
         assertTrue(r.body().contains("malformed RDF"), r.body());
         assertEquals(before, f.size());
         HttpResponse<String> ask = f.query("ASK { <http://example.org/up#a> ?p ?o }", "text/plain");
