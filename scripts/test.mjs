@@ -3,12 +3,30 @@
 // A suite is { name, run }: run() resolves to { passed, failed, skipped, ok }, where ok = the tool's own
 // verdict (exit code). Add suites (frontend vitest, playwright, …) to the SUITES list below.
 import { spawn } from 'node:child_process';
-import { existsSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs';
+import { accessSync, constants, existsSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs';
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const isWindows = process.platform === 'win32';
+
+// ---- first, in one line, what a fresh machine lacks (instead of a failure at the end) ----
+// the browser of the GUI's end-to-end tests: the same path as frontend/playwright.config.ts
+const chromium = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+const chromiumMissing = !isExecutableFile(chromium);
+if (chromiumMissing) {
+  console.log(`Chromium is missing (${chromium || 'CHROMIUM_PATH is empty'}): the GUI end-to-end tests will not run. `
+    + 'Install it with "apt-get install chromium" (.ci/run installs it), or point CHROMIUM_PATH at a Chromium binary.');
+}
+
+function isExecutableFile(path) {
+  try {
+    accessSync(path, constants.X_OK);
+    return statSync(path).isFile();
+  } catch {
+    return false;
+  }
+}
 
 /** Runs a command with inherited output; resolves to its exit code (127 if it cannot start). */
 function exec(cmd, args, options = {}) {
@@ -113,6 +131,7 @@ const vitest = {
 const playwright = {
   name: 'GUI end-to-end (playwright, chromium, real server)',
   async run() {
+    if (chromiumMissing) return { passed: 0, failed: 0, skipped: 0, ok: false, notRun: `Chromium is missing: ${chromium}` };
     if (!(await frontendDeps())) return { passed: 0, failed: 0, skipped: 0, ok: false };
     // always build: the e2e tests run against the GUI the server serves
     if ((await exec(npm, ['run', 'build'], { cwd: frontend })) !== 0) return { passed: 0, failed: 0, skipped: 0, ok: false };
@@ -131,6 +150,7 @@ const SUITES = [maven, vitest, playwright];
 
 const total = { passed: 0, failed: 0, skipped: 0 };
 const broken = [];
+const notRun = [];
 for (const suite of SUITES) {
   console.log(`\n=== ${suite.name} ===`);
   let r;
@@ -143,10 +163,17 @@ for (const suite of SUITES) {
   total.passed += r.passed;
   total.failed += r.failed;
   total.skipped += r.skipped;
+  if (r.notRun) {
+    console.log(`${suite.name}: NOT RUN (${r.notRun})`);
+    notRun.push(suite.name);
+    continue;
+  }
   console.log(`${suite.name}: ${r.passed} passed, ${r.failed} failed${r.skipped ? `, ${r.skipped} skipped` : ''}`
     + (r.ok ? '' : ' (the suite reported failure)'));
   if (!r.ok) broken.push(suite.name);
 }
 if (broken.length) console.log(`Failed suites: ${broken.join(', ')}`);
-console.log(`${total.passed} passed, ${total.failed} failed${total.skipped ? `, ${total.skipped} skipped` : ''}`);
-process.exit(total.failed > 0 || broken.length > 0 ? 1 : 0);
+if (notRun.length) console.log(`Suites not run: ${notRun.join(', ')}${chromiumMissing ? ' (Chromium is missing, see the first line)' : ''}`);
+console.log(`${total.passed} passed, ${total.failed} failed${total.skipped ? `, ${total.skipped} skipped` : ''}`
+  + (notRun.length ? `, ${notRun.length} suite${notRun.length > 1 ? 's' : ''} not run` : ''));
+process.exit(total.failed > 0 || broken.length > 0 || notRun.length > 0 ? 1 : 0);
