@@ -8,7 +8,7 @@ import java.io.IOException;
 import java.util.Set;
 import java.util.concurrent.atomic.AtomicInteger;
 
-/** The one HTTP handler: CORS, routing by path, and turning every failure into a clean answer. */
+/** The one HTTP handler: CORS, the cross-site guard, routing by path, and turning every failure into a clean answer. */
 final class ApiRouter implements HttpHandler, AutoCloseable {
     private static final String REPO = "/repositories/" + StoreConfig.REPOSITORY_ID;
 
@@ -20,6 +20,7 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
     private final StaticFilesHandler files;
     private final StepImportHandler stepImport;
     private final Set<String> corsOrigins;
+    private final CrossSiteGuard crossSite;
     private final AtomicInteger inFlight = new AtomicInteger();
 
     ApiRouter(Repository repository, StoreConfig config, StaticFilesHandler files) {
@@ -31,6 +32,7 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
         this.files = files;
         this.stepImport = new StepImportHandler(config, StepImportConfig.fromEnvironment());
         this.corsOrigins = config.corsOrigins();
+        this.crossSite = new CrossSiteGuard(config);
     }
 
     @Override
@@ -38,6 +40,7 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
         inFlight.incrementAndGet();
         try {
             boolean cors = applyCors(ex);
+            crossSite.check(ex);
             if (ex.getRequestMethod().equals("OPTIONS")) {
                 ex.getResponseHeaders().set("Allow", "GET, POST, PUT, DELETE, HEAD, OPTIONS");
                 if (cors) {

@@ -38,11 +38,17 @@ public final class KnowledgeBaseStore {
 
     /** Opens (or creates) the store in {@code directory}. */
     public static SailRepository open(Path directory) {
-        LmdbStoreConfig config = new LmdbStoreConfig(TRIPLE_INDEXES);
-        config.setForceSync(true);
-        SailRepository repository = new SailRepository(new LmdbStore(directory.toFile(), config));
+        // WellTypedSail: SPARQL updates cannot store ill-typed literals either (uploads are checked by their parser)
+        SailRepository repository = new SailRepository(new WellTypedSail(lmdb(directory)));
         repository.init();
         return repository;
+    }
+
+    /** The bare LMDB store with the product's settings (not initialised). */
+    static LmdbStore lmdb(Path directory) {
+        LmdbStoreConfig config = new LmdbStoreConfig(TRIPLE_INDEXES);
+        config.setForceSync(true);
+        return new LmdbStore(directory.toFile(), config);
     }
 
     /**
