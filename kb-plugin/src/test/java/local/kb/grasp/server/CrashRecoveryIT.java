@@ -178,6 +178,7 @@ class CrashRecoveryIT {
             Path noGui = Files.createDirectories(dataDir.resolveSibling("no-gui"));
             pb.environment().put("STATIC_DIR", noGui.toString());
             pb.environment().put("WARM_UP", "off");
+            pb.environment().put("STEP_IMPORT", "off"); // no converter worker competing with 40 restarts for the CPU
             pb.redirectErrorStream(true);
             pb.redirectOutput(dataDir.resolveSibling(dataDir.getFileName() + ".log").toFile());
             Process process = pb.start();
