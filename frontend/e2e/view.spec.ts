@@ -68,7 +68,8 @@ test('2 · picking feedback: the click shows at once, the cursor and hover follo
   await page.mouse.move(c.x, c.y);
   await expect(hoverName(page).locator('strong')).toHaveText(/^Face ?\d$/);
   expect(await canvas.evaluate((e) => getComputedStyle(e).cursor)).toBe('pointer');
-  expect((await canvasStats(page)).yellow).toBeGreaterThan(200);
+  // the next frame shows the hover (polled: a loaded machine renders it a little later)
+  await expect.poll(async () => (await canvasStats(page)).yellow).toBeGreaterThan(200);
   // the click paints the face noGrasp while the cursor is still on it
   await page.mouse.click(c.x, c.y);
   await expect(chips(page)).toHaveCount(1);
