@@ -84,6 +84,14 @@ public final class FaceGeometry {
         return text.toString();
     }
 
+    /**
+     * The triangles' corners, flattened: 9 doubles (x y z of three nodes, wound outwards) per
+     * triangle. The array is shared: callers must not change it.
+     */
+    public double[] triangleArray() {
+        return triangles();
+    }
+
     public int triangleCount() {
         return triangles().length / 9;
     }

@@ -54,6 +54,11 @@ public final class PlanarProjection {
         return normal;
     }
 
+    /** The 3D point of the plane with 2D coordinates (a, b): {@code origin + a·u + b·v}. */
+    public Vector3D point(double a, double b) {
+        return origin.add(a, u).add(b, v);
+    }
+
     /** 2D coordinates (a, b) of a 3D point. */
     public double[] project(double x, double y, double z) {
         RealVector d = new ArrayRealVector(new double[] {

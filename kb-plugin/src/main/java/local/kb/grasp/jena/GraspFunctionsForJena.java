@@ -24,6 +24,8 @@ public final class GraspFunctionsForJena {
         registry.put(KBF.OUTWARD_NORMAL_CELL.stringValue(), JenaOutwardNormalCell.class);
         registry.put(KBF.PARTNER_NORMAL_CELL.stringValue(), JenaPartnerNormalCell.class);
         registry.put(KBF.ANTIPARALLEL_GAP.stringValue(), JenaAntiparallelGap.class);
+        registry.put(KBF.GRASP_PLAN.stringValue(), JenaGraspPlan.class);
+        registry.put(KBF.PLAN_VALUE.stringValue(), JenaPlanValue.class);
         alias(registry, OFN.POW.stringValue(), MATH.POW.stringValue());
         alias(registry, OFN.SQRT.stringValue(), MATH.SQRT.stringValue());
         alias(registry, OFN.ACOS.stringValue(), MATH.ACOS.stringValue());

@@ -28,6 +28,8 @@ public final class Grippers {
     /** Height of the WSG body; the jaws (finger frames) sit at z = 72 in the gripper frame. */
     public static final double SCHUNK_BODY_HEIGHT = 72;
     public static final String RDTM_METHOD = GRASP.NAMESPACE + "RelativeDifferenceToMeanFeasibilityCheck";
+    /** Each WSG jaw travels 0–55 mm from the centre (stroke 110 mm): the finger joints' limits. */
+    public static final double SCHUNK_JAW_TRAVEL = 55;
 
     private Grippers() {}
 
@@ -129,6 +131,7 @@ public final class Grippers {
             GRASP.NAMESPACE + "VShapedNotchFromOutsideGrasp-SchunkWSG50-110"};
         for (String c : caps) doc.addIri(SCHUNK, GRASP.HAS_GRASPING_CAPABILITY.stringValue(), c);
         for (String l : new String[] {body, left, right}) doc.addIri(SCHUNK, SWDL.SUCCEEDING_LINK.stringValue(), l);
+        approachAxis(doc, SCHUNK, gns + "ApproachAxis");
 
         link(doc, body, "GripperBody", "Schunk WSG 50-110 body", gns + "BodyTransformation",
                 Transform.identity(), "schunk-wsg50-110-body", schunkBody());
@@ -138,6 +141,9 @@ public final class Grippers {
         link(doc, right, "GripperFinger", "Schunk WSG 50-110 right finger", gns + "FingerRightTransformation",
                 Transform.rotZ180(DEFAULT_JAW_OPENING, 0, SCHUNK_BODY_HEIGHT),
                 "schunk-wsg50-110-finger-right", finger(false));
+        // each finger on a prismatic joint: growing values open the jaw (move the finger outwards)
+        fingerJoint(doc, left, gns + "FingerLeftJoint", "left", -1);
+        fingerJoint(doc, right, gns + "FingerRightJoint", "right", 1);
 
         String fl = "schunk-wsg50-110-finger-left", fr = "schunk-wsg50-110-finger-right";
         capability(doc, caps[0], "PlanarParallelFromOutsideGrasp", "Planar parallel from outside",
@@ -175,6 +181,7 @@ public final class Grippers {
         doc.addIri(VACUUM, GRASP.HAS_GRASPING_CAPABILITY.stringValue(), cap);
         doc.addIri(VACUUM, SWDL.SUCCEEDING_LINK.stringValue(), body);
         doc.addIri(VACUUM, SWDL.SUCCEEDING_LINK.stringValue(), cup);
+        approachAxis(doc, VACUUM, gns + "ApproachAxis");
         link(doc, body, "GripperBody", "SC30 body", gns + "BodyTransformation", Transform.identity(),
                 "vacuum-sc30-body", vacuumBody());
         link(doc, cup, "SuctionCup", "SC30 suction cup", gns + "SuctionCupTransformation",
@@ -195,6 +202,34 @@ public final class Grippers {
         doc.addIri(ont, TurtleDoc.OWL + "imports", "http://kb.local/rest/kb/bd-thesis-dev.owl");
         doc.addIri(ont, TurtleDoc.OWL + "imports", "http://kb.local/rest/kb/smerobotics.owl");
         doc.add(ont, TurtleDoc.RDFS + "label", TurtleDoc.str(label));
+    }
+
+    /** The gripper moves along its root frame's +z to reach a grasp (fingers and cup point along +z). */
+    private static void approachAxis(TurtleDoc doc, String gripper, String direction) {
+        doc.addIri(gripper, GRASP.APPROACH_AXIS.stringValue(), direction);
+        doc.type(direction, CAD.NAMESPACE + "Direction");
+        doc.add(direction, CAD.X.stringValue(), TurtleDoc.dbl(0));
+        doc.add(direction, CAD.Y.stringValue(), TurtleDoc.dbl(0));
+        doc.add(direction, CAD.Z.stringValue(), TurtleDoc.dbl(1));
+    }
+
+    /**
+     * A finger's prismatic joint along the gripper's x axis ({@code sign}: where the finger moves
+     * when the jaw opens), drawn at {@link #DEFAULT_JAW_OPENING}, limits 0–{@link #SCHUNK_JAW_TRAVEL}.
+     * The jaw opening is the sum of both joints' values.
+     */
+    private static void fingerJoint(TurtleDoc doc, String finger, String joint, String side, int sign) {
+        doc.addIri(finger, SWDL.DRIVEN_BY.stringValue(), joint);
+        doc.type(joint, SWDL.PRISMATIC_JOINT.stringValue());
+        doc.add(joint, TurtleDoc.RDFS + "label", TurtleDoc.str("Schunk WSG 50-110 " + side + " jaw"));
+        doc.addIri(joint, SWDL.AXIS.stringValue(), joint + "Axis");
+        doc.add(joint, SWDL.JOINT_VALUE.stringValue(), TurtleDoc.dbl(DEFAULT_JAW_OPENING));
+        doc.add(joint, SWDL.LOWER_LIMIT.stringValue(), TurtleDoc.dbl(0));
+        doc.add(joint, SWDL.UPPER_LIMIT.stringValue(), TurtleDoc.dbl(SCHUNK_JAW_TRAVEL));
+        doc.type(joint + "Axis", CAD.NAMESPACE + "Direction");
+        doc.add(joint + "Axis", CAD.X.stringValue(), TurtleDoc.dbl(sign));
+        doc.add(joint + "Axis", CAD.Y.stringValue(), TurtleDoc.dbl(0));
+        doc.add(joint + "Axis", CAD.Z.stringValue(), TurtleDoc.dbl(0));
     }
 
     private static void link(TurtleDoc doc, String iri, String cls, String label, String trafo, double[] m,

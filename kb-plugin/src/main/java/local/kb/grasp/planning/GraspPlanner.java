@@ -58,6 +58,22 @@ public final class GraspPlanner {
                 .collect(Collectors.toList());
     }
 
+    /**
+     * Plans and stores the grasp modes and poses of the object with the gripper
+     * ({@code sparql/planning/plan.ru}): replaces that pair's earlier result. Read them back with
+     * {@code planning/grasps.rq} (robot programs) or {@code planning/modes.rq} and
+     * {@code planning/poses.rq} (the GUI).
+     */
+    public void planPoses(String objectIri, String gripperIri) {
+        connection.prepareUpdate(planUpdate(files, objectIri, gripperIri)).execute();
+    }
+
+    /** The text of plan.ru restricted to one object and gripper, as a client sends it. */
+    public static String planUpdate(SparqlFiles files, String objectIri, String gripperIri) {
+        return SparqlFiles.restrictRows(files.read("planning/plan.ru"), "(?object ?gripper)",
+                List.of("(" + SparqlFiles.iri(objectIri) + " " + SparqlFiles.iri(gripperIri) + ")"));
+    }
+
     /** Valid before invalid; higher score first; unscored after scored; then by IRIs for a stable order. */
     static final Comparator<GraspMode> RANKING = Comparator
             .comparing((GraspMode m) -> !m.valid())

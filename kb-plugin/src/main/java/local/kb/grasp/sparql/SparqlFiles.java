@@ -71,6 +71,21 @@ public final class SparqlFiles {
                 .collect(Collectors.joining("\n", "", "\n"));
     }
 
+    /**
+     * Inserts {@code VALUES (?a ?b) { rows }} at every {@code #@restrict (?a ?b)} line (rows already in
+     * SPARQL syntax, e.g. {@code (<o> <g>)}); {@code variables} as written in the marker, {@code (?a ?b)}.
+     */
+    public static String restrictRows(String text, String variables, List<String> rows) {
+        String marker = "#@restrict " + variables;
+        if (!text.contains(marker)) {
+            throw new IllegalArgumentException("no '" + marker + "' line to restrict");
+        }
+        String values = "VALUES " + variables + " { " + String.join(" ", rows) + " }";
+        return text.lines()
+                .map(line -> line.strip().equals(marker) ? line.replace(marker, values) : line)
+                .collect(Collectors.joining("\n", "", "\n"));
+    }
+
     /** Fills every empty {@code VALUES ?var { }} block with the given rows (already in SPARQL syntax). */
     public static String fillValues(String text, String variables, List<String> rows) {
         String empty = "VALUES " + variables + " { }";

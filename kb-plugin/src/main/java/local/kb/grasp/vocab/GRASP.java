@@ -37,6 +37,8 @@ public final class GRASP {
     public static final IRI VALUE_CHECK_FEASIBILITY_SCORE_METHOD = iri("valueCheckFeasibilityScoreMethod");
     public static final IRI HAS_RULE_STRING = iri("hasRuleString");
     public static final IRI CAPPED_BY = iri("cappedBy");
+    /** The direction, in a gripper's root frame, in which it moves to reach a grasp. */
+    public static final IRI APPROACH_AXIS = iri("approachAxis");
 
     private GRASP() {}
 

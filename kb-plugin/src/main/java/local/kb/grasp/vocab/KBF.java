@@ -13,6 +13,8 @@ public final class KBF {
     public static final IRI OUTWARD_NORMAL_CELL = iri("outwardNormalCell");
     public static final IRI PARTNER_NORMAL_CELL = iri("partnerNormalCell");
     public static final IRI ANTIPARALLEL_GAP = iri("antiparallelGap");
+    public static final IRI GRASP_PLAN = iri("graspPlan");
+    public static final IRI PLAN_VALUE = iri("planValue");
 
     private KBF() {}
 

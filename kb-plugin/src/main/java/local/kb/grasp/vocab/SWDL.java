@@ -10,6 +10,13 @@ public final class SWDL {
     public static final IRI SUCCEEDING_JOINT = iri("succeedingJoint");
     public static final IRI SUCCEEDING_LINK = iri("succeedingLink");
     public static final IRI TRANSFORMATION = iri("transformation");
+    /** Joints that move a link (a finger) relative to its parent: see ontologies/swdl.ttl. */
+    public static final IRI PRISMATIC_JOINT = iri("PrismaticJoint");
+    public static final IRI DRIVEN_BY = iri("drivenBy");
+    public static final IRI AXIS = iri("axis");
+    public static final IRI JOINT_VALUE = iri("jointValue");
+    public static final IRI LOWER_LIMIT = iri("lowerLimit");
+    public static final IRI UPPER_LIMIT = iri("upperLimit");
 
     private SWDL() {}
 

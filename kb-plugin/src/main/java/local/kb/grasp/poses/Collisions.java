@@ -1,0 +1,112 @@
+package local.kb.grasp.poses;
+
+import java.util.List;
+
+/**
+ * The staged collision check of one candidate pose against the part and the table, cheap
+ * stages first (issue 9 §2): 1. each finger at the pre-grasp opening; 2. the fingers closing
+ * onto the faces (pads touching the contact faces is allowed: touching is no overlap, see
+ * {@link Separation}) and the rigid links at the grasp, with full containment caught; 3. every
+ * link swept along the approach from the pre-grasp pose. Swept links are tested exactly: a
+ * triangle moving along a line sweeps a convex prism.
+ */
+final class Collisions {
+    /** Which stage found a collision, for the reasons a mode gives. */
+    enum Stage {
+        PRE_GRASP_OPENING("at the pre-grasp opening"),
+        GRASP("at the grasp"),
+        APPROACH("on the approach");
+
+        final String phrase;
+
+        Stage(String phrase) {
+            this.phrase = phrase;
+        }
+    }
+
+    /** A collision: {@code link} hits {@code obstacle} ("part" or "table"). */
+    record Hit(Stage stage, String link, String obstacle) {}
+
+    private final PartModel part;
+    private final List<GripperModel.Link> links;
+
+    Collisions(PartModel part, GripperModel gripper) {
+        this.part = part;
+        this.links = gripper.links;
+    }
+
+    /**
+     * The first collision of the gripper placed by {@code pose} (root frame in the part's frame),
+     * fingers at {@code q} at the grasp and {@code qPre} before it, approaching along the unit
+     * {@code approach} over {@code distance} mm; null when it is free.
+     */
+    Hit check(Rigid pose, double q, double qPre, double[] approach, double distance) {
+        for (GripperModel.Link link : links) {
+            if (link.joint() != null) {
+                double[] t = pose.then(link.at(qPre)).points(link.mesh().triangles());
+                String obstacle = obstacle(t, null);
+                if (obstacle != null) {
+                    return new Hit(Stage.PRE_GRASP_OPENING, link.iri(), obstacle);
+                }
+            }
+        }
+        for (GripperModel.Link link : links) {
+            Rigid atGrasp = pose.then(link.at(q));
+            String obstacle;
+            if (link.joint() != null && q != qPre) {
+                double[] start = pose.then(link.at(qPre)).points(link.mesh().triangles());
+                double[] sweep = pose.direction(Vec.scale(link.joint().axis(), q - qPre));
+                obstacle = obstacle(start, sweep);
+            } else {
+                obstacle = obstacle(atGrasp.points(link.mesh().triangles()), null);
+            }
+            if (obstacle == null && contained(link, atGrasp)) {
+                obstacle = "part";
+            }
+            if (obstacle != null) {
+                return new Hit(Stage.GRASP, link.iri(), obstacle);
+            }
+        }
+        double[] back = Vec.scale(approach, -distance);
+        double[] sweep = Vec.scale(approach, distance);
+        Rigid preGrasp = pose.translated(back);
+        for (GripperModel.Link link : links) {
+            double[] start = preGrasp.then(link.at(qPre)).points(link.mesh().triangles());
+            String obstacle = obstacle(start, sweep);
+            if (obstacle != null) {
+                return new Hit(Stage.APPROACH, link.iri(), obstacle);
+            }
+        }
+        return null;
+    }
+
+    /**
+     * "table" when a vertex lies below the table plane (at the start or, swept, at the end: a
+     * straight sweep is lowest at one of them), "part" when a triangle (or its sweep) overlaps the
+     * part, else null.
+     */
+    private String obstacle(double[] t, double[] sweep) {
+        double floor = part.tableZ - Separation.TOUCH;
+        double dz = sweep == null ? 0 : Math.min(0, sweep[2]);
+        for (int i = 2; i < t.length; i += 3) {
+            if (t[i] + dz < floor) {
+                return "table";
+            }
+        }
+        for (int i = 0; i < t.length; i += 9) {
+            if (sweep == null ? part.mesh.overlapsTriangle(t, i) : part.mesh.sweptTriangleOverlaps(t, i, sweep)) {
+                return "part";
+            }
+        }
+        return null;
+    }
+
+    /** A link inside the part, or the part inside a link: no triangles cross, one holds the other. */
+    private boolean contained(GripperModel.Link link, Rigid placement) {
+        double[] linkPoint = placement.point(link.mesh().innerPoint(1e-3));
+        if (part.mesh.contains(linkPoint)) {
+            return true;
+        }
+        return link.mesh().contains(placement.inverse().point(part.innerPoint));
+    }
+}

@@ -1,0 +1,85 @@
+package local.kb.grasp.poses;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.Comparator;
+import java.util.List;
+import java.util.Map;
+import java.util.WeakHashMap;
+import java.util.concurrent.ConcurrentHashMap;
+
+import local.kb.grasp.brep.FaceGeometry;
+import local.kb.grasp.brep.GraphAccess;
+import local.kb.grasp.vocab.CAD;
+import local.kb.grasp.vocab.GRASP;
+
+/**
+ * The entry of the SPARQL functions: the plan of one grasp mode, read from the graph the query
+ * runs on. The part's mesh with its hierarchy and the gripper's model are built once per query
+ * evaluation (scope) and object–gripper pair, and each mode's plan once per evaluation: the
+ * update asks for many fields of each plan (see {@link ModePlan}).
+ */
+public final class GraspPlans {
+    private static final List<String> CAPABILITY_CLASSES = List.of(
+            GRASP.PLANAR_PARALLEL_FROM_OUTSIDE_GRASP.stringValue(), GRASP.PLANAR_PARALLEL_FROM_INSIDE_GRASP.stringValue(),
+            GRASP.CYLINDRICAL_PARALLEL_FROM_INSIDE_GRASP.stringValue(), GRASP.VSHAPED_NOTCH_FROM_OUTSIDE_GRASP.stringValue(),
+            GRASP.PLANAR_SURFACE_VACUUM_SUCTION_GRASP.stringValue());
+
+    private static final Map<Object, Map<String, Object>> BY_SCOPE = Collections.synchronizedMap(new WeakHashMap<>());
+
+    private GraspPlans() {}
+
+    /** The packed plan (see {@link ModePlan#pack()}) of capability × condition for object and gripper. */
+    public static <N> String plan(Object scope, GraphAccess<N> graph, N object, N gripper, N capability, N condition,
+            PosePlanner.Settings settings) {
+        String objectIri = require(graph, object, "object"), gripperIri = require(graph, gripper, "gripper");
+        String capabilityIri = require(graph, capability, "capability"), conditionIri = require(graph, condition, "condition");
+        Map<String, Object> cache = BY_SCOPE.computeIfAbsent(scope, s -> new ConcurrentHashMap<>());
+        String planKey = "plan " + objectIri + " " + gripperIri + " " + capabilityIri + " " + conditionIri + " "
+                + settings.idealApproach()[0] + " " + settings.idealApproach()[1] + " " + settings.idealApproach()[2]
+                + " " + settings.approachDistance();
+        Object known = cache.get(planKey);
+        if (known != null) {
+            return (String) known;
+        }
+        GraphReading<N> reading = new GraphReading<>(graph, scope);
+        String sceneKey = "scene " + objectIri + " " + gripperIri + " " + settings.approachDistance() + " "
+                + settings.idealApproach()[0] + " " + settings.idealApproach()[1] + " " + settings.idealApproach()[2];
+        PosePlanner planner = (PosePlanner) cache.computeIfAbsent(sceneKey, k -> new PosePlanner(
+                new PartModel(objectIri, reading.triangles(reading.shapeFaces(object))),
+                GripperModel.read(reading, gripper), settings));
+        GripperModel model = planner.gripper();
+        String capabilityClass = null;
+        for (String c : CAPABILITY_CLASSES) {
+            if (reading.hasType(capability, c)) {
+                capabilityClass = c;
+                break;
+            }
+        }
+        List<N> faceNodes = new ArrayList<>(graph.objects(condition, CAD.CONTAINS.stringValue()));
+        faceNodes.sort(Comparator.comparing(f -> String.valueOf(graph.iri(f))));
+        List<FaceGeometry> faces = new ArrayList<>();
+        for (N f : faceNodes) {
+            faces.add(reading.face(f));
+        }
+        ModePlan plan;
+        if (capabilityClass == null) {
+            plan = new ModePlan(false, "capability " + capabilityIri + " has none of the known capability classes", List.of(), List.of(), 0);
+        } else if (faces.isEmpty()) {
+            plan = new ModePlan(false, "condition " + conditionIri + " contains no face", List.of(), List.of(), 0);
+        } else {
+            plan = planner.plan(capabilityClass, model.pads(capability), new PosePlanner.Condition(capabilityClass, faces));
+        }
+        String packed = plan.pack();
+        cache.put(planKey, packed);
+        return packed;
+    }
+
+    private static <N> String require(GraphAccess<N> graph, N node, String what) {
+        String iri = node == null ? null : graph.iri(node);
+        if (iri == null) {
+            throw new PlanningException("the " + what + " must be an IRI, not " + node);
+        }
+        return iri;
+    }
+}

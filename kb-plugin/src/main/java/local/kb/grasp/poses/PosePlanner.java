@@ -1,0 +1,742 @@
+package local.kb.grasp.poses;
+
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.function.DoubleUnaryOperator;
+
+import org.apache.commons.math3.geometry.euclidean.threed.Vector3D;
+import org.locationtech.jts.algorithm.construct.MaximumInscribedCircle;
+import org.locationtech.jts.geom.Coordinate;
+import org.locationtech.jts.geom.Geometry;
+
+import local.kb.grasp.brep.FaceGeometry;
+import local.kb.grasp.brep.PlanarProjection;
+import local.kb.grasp.brep.Polygons;
+import local.kb.grasp.brep.Surface;
+import local.kb.grasp.vocab.GRASP;
+
+/**
+ * Turns one valid grasp mode (a capability of a gripper matched with a condition of a part) into
+ * concrete gripper poses: candidates sampled in the freedom the mode leaves, the jaw opening from
+ * the fingers' joints, the staged collision check, and a score with its terms (issue 9 §1–§3).
+ *
+ * <ul>
+ * <li>Two parallel planar faces (from outside or inside): the jaw closes along the faces' normal;
+ * the jaw centre (midway between the pads' centroids) lies on the mid-plane at points of the
+ * faces' overlap region kept {@link #MARGIN} (at most half its inradius) from its boundary; the
+ * approach turns about the closing axis in {@link #ANGLE_STEPS} steps, with both fingers on
+ * either face (the 180° flip).</li>
+ * <li>A cylindrical face (pins in a bore, V-notch on a shaft): the jaw centre on the axis, at
+ * positions along the face's extent (kept a margin from its ends), the closing direction turning
+ * about the axis, approaching along the axis from either end.</li>
+ * <li>Suction on a planar face: the cup's axis along the face's inward normal, its centre at points
+ * where the whole cup lies on the face region (no hole or edge under it).</li>
+ * </ul>
+ */
+public final class PosePlanner {
+    /** Distance (mm) the jaw centre keeps from the edge of the region it is sampled in. */
+    static final double MARGIN = 5;
+    /** Approach directions (planar) or closing directions (cylindrical) per turn: 22.5° steps. */
+    static final int ANGLE_STEPS = 16;
+    /** How far (mm) each finger stands off its contact before closing: the pre-grasp opening. */
+    static final double RELEASE = 10;
+    /** Clearances beyond this (mm) count as free. */
+    static final double CLEARANCE_CAP = 20;
+
+    /** Planner settings: the preferred approach direction (object frame) and the approach distance. */
+    public record Settings(double[] idealApproach, double approachDistance) {
+        public Settings {
+            idealApproach = Vec.unit(idealApproach);
+            if (!(approachDistance >= 0)) {
+                throw new IllegalArgumentException("approach distance must be >= 0");
+            }
+        }
+    }
+
+    /** A geometric condition: its class and faces (ordered by IRI). */
+    record Condition(String classIri, List<FaceGeometry> faces) {}
+
+    private record Candidate(String id, Rigid pose, double q, double qPre, double[] approach, double[] jawCentre) {}
+
+    private final PartModel part;
+    private final GripperModel gripper;
+    private final Settings settings;
+    private final Collisions collisions;
+
+    PosePlanner(PartModel part, GripperModel gripper, Settings settings) {
+        this.part = part;
+        this.gripper = gripper;
+        this.settings = settings;
+        this.collisions = new Collisions(part, gripper);
+    }
+
+    GripperModel gripper() {
+        return gripper;
+    }
+
+    /** The plan of one mode; a mode the planner cannot place says why in its reason. */
+    ModePlan plan(String capabilityClass, List<GripperModel.Pad> pads, Condition condition) {
+        try {
+            if (capabilityClass.equals(GRASP.PLANAR_PARALLEL_FROM_OUTSIDE_GRASP.stringValue())
+                    || capabilityClass.equals(GRASP.PLANAR_PARALLEL_FROM_INSIDE_GRASP.stringValue())) {
+                return new PlanarPair(pads, condition).plan();
+            }
+            if (capabilityClass.equals(GRASP.CYLINDRICAL_PARALLEL_FROM_INSIDE_GRASP.stringValue())) {
+                return new AlongAxis(pads, condition, true).plan();
+            }
+            if (capabilityClass.equals(GRASP.VSHAPED_NOTCH_FROM_OUTSIDE_GRASP.stringValue())) {
+                return new AlongAxis(pads, condition, false).plan();
+            }
+            if (capabilityClass.equals(GRASP.PLANAR_SURFACE_VACUUM_SUCTION_GRASP.stringValue())) {
+                return new Suction(pads, condition).plan();
+            }
+            return notExecutable("the pose planner knows no poses for capabilities of class " + capabilityClass, 0);
+        } catch (PlanningException e) {
+            return notExecutable(e.getMessage(), 0);
+        }
+    }
+
+    private ModePlan notExecutable(String reason, int candidates) {
+        return new ModePlan(false, reason, linkIris(), List.of(), candidates);
+    }
+
+    private List<String> linkIris() {
+        List<String> iris = new ArrayList<>();
+        for (GripperModel.Link l : gripper.links) {
+            iris.add(l.iri());
+        }
+        return iris;
+    }
+
+    // ------------------------------------------------------------------ shared pieces
+
+    /** What each kind of mode supplies to the common loop: candidates, contact quality, jaw data. */
+    private abstract class Kind {
+        final List<Candidate> candidates = new ArrayList<>();
+        /** Reasons candidates were dropped before the collision check (contact missing the face…). */
+        final Map<String, Integer> dropped = new LinkedHashMap<>();
+        GripperModel.Joint joint;
+
+        abstract void sample();
+
+        /** The contact term of a candidate: its label and raw value, and its quality in [0, 1]. */
+        abstract ModePlan.Term contact(Candidate c);
+
+        abstract double contactQuality(ModePlan.Term contact);
+
+        void drop(String why) {
+            dropped.merge(why, 1, Integer::sum);
+        }
+
+        ModePlan plan() {
+            sample();
+            if (candidates.isEmpty()) {
+                String why = dropped.isEmpty() ? "no candidate pose" : String.join("; ", dropped.keySet());
+                return notExecutable(why, 0);
+            }
+            List<ModePlan.Pose> free = new ArrayList<>();
+            Map<String, int[]> hits = new LinkedHashMap<>();
+            Map<String, Candidate> example = new LinkedHashMap<>();
+            Candidate furthest = null;
+            Collisions.Hit furthestHit = null;
+            for (Candidate c : candidates) {
+                Collisions.Hit hit = collisions.check(c.pose(), c.q(), c.qPre(), c.approach(), settings.approachDistance());
+                if (hit == null) {
+                    ModePlan.Term contact = contact(c);
+                    if (contact.value() <= 1e-9) {
+                        drop("the pads miss the faces");
+                        continue;
+                    }
+                    free.add(pose(c, contact, true, null, null));
+                } else {
+                    String key = name(hit.link()) + " hits the " + hit.obstacle() + " " + hit.stage().phrase;
+                    hits.computeIfAbsent(key, k -> new int[1])[0]++;
+                    example.putIfAbsent(key, c);
+                    if (furthestHit == null || hit.stage().ordinal() > furthestHit.stage().ordinal()) {
+                        furthest = c;
+                        furthestHit = hit;
+                    }
+                }
+            }
+            int total = candidates.size();
+            if (!free.isEmpty()) {
+                free.sort(Comparator.comparingDouble((ModePlan.Pose p) -> -p.score()).thenComparing(ModePlan.Pose::id));
+                return new ModePlan(true, "", linkIris(), free, total);
+            }
+            StringBuilder why = new StringBuilder("no collision-free pose among ").append(total).append(" candidates");
+            hits.entrySet().stream().sorted((a, b) -> b.getValue()[0] - a.getValue()[0]).forEach(e -> why
+                    .append("; ").append(e.getKey()).append(" (").append(e.getValue()[0]).append(" poses, e.g. approaching along ")
+                    .append(direction(example.get(e.getKey()).approach())).append(')'));
+            dropped.forEach((k, n) -> why.append("; ").append(k).append(" (").append(n).append(" poses)"));
+            List<ModePlan.Pose> shown = new ArrayList<>();
+            if (furthest != null) {
+                String poseWhy = name(furthestHit.link()) + " hits the " + furthestHit.obstacle() + " "
+                        + furthestHit.stage().phrase + " approaching along " + direction(furthest.approach());
+                shown.add(pose(furthest, contact(furthest), false, furthestHit.link(), poseWhy));
+            }
+            return new ModePlan(false, why.toString(), linkIris(), shown, total);
+        }
+
+        private ModePlan.Pose pose(Candidate c, ModePlan.Term contact, boolean free, String colliding, String why) {
+            List<ModePlan.Term> terms = new ArrayList<>();
+            double com = Vec.norm(Vec.sub(c.jawCentre(), part.centreOfMass));
+            terms.add(new ModePlan.Term("centreOfMassDistance", com));
+            terms.add(contact);
+            double clearance = clearance(c);
+            terms.add(new ModePlan.Term("approachClearance", clearance));
+            double cos = Math.max(-1, Math.min(1, Vec.dot(c.approach(), settings.idealApproach())));
+            double angle = Math.acos(cos);
+            terms.add(new ModePlan.Term("approachAngle", angle));
+            double sum = (1 - Math.min(1, com / part.halfDiagonal)) + contactQuality(contact)
+                    + Math.min(1, clearance / (CLEARANCE_CAP / 2)) + (1 + cos) / 2;
+            int n = 4;
+            double jaw = Double.NaN, pre = Double.NaN;
+            if (joint != null) {
+                double margin = Math.min(c.q() - joint.lower(), joint.upper() - c.q());
+                terms.add(new ModePlan.Term("jawOpeningMargin", margin));
+                sum += Math.max(0, Math.min(1, margin / RELEASE));
+                n++;
+                jaw = 2 * c.q();
+                pre = 2 * c.qPre();
+            }
+            List<Rigid> placements = new ArrayList<>();
+            for (GripperModel.Link l : gripper.links) {
+                placements.add(c.pose().then(l.at(c.q())));
+            }
+            return new ModePlan.Pose(c.id(), free, sum / n, jaw, pre, settings.approachDistance(), c.approach(),
+                    c.pose(), placements, terms, colliding, why);
+        }
+
+        /** Closest approach (mm, capped) of the links' corners to the part along the approach path. */
+        private double clearance(Candidate c) {
+            double best = CLEARANCE_CAP;
+            for (double f : new double[] {1, 0.5, 0}) {
+                Rigid at = c.pose().translated(Vec.scale(c.approach(), -f * settings.approachDistance()));
+                for (GripperModel.Link l : gripper.links) {
+                    double[] v = at.then(l.at(c.qPre())).points(l.mesh().triangles());
+                    for (int i = 0; i < v.length; i += 9) { // first corner of each triangle suffices
+                        best = Math.min(best, part.mesh.distance(Vec.at(v, i), best));
+                    }
+                }
+            }
+            return best;
+        }
+    }
+
+    private static String name(String iri) {
+        int i = Math.max(iri.lastIndexOf('#'), iri.lastIndexOf('/'));
+        return iri.substring(i + 1);
+    }
+
+    private static String direction(double[] d) {
+        return String.format(Locale.ROOT, "(%.3f, %.3f, %.3f)", clean(d[0]), clean(d[1]), clean(d[2]));
+    }
+
+    private static double clean(double v) {
+        return Math.abs(v) < 5e-4 ? 0 : v;
+    }
+
+    /** The rotation taking the orthonormal pair (a, b) onto the orthonormal pair (c, d). */
+    static double[][] rotation(double[] a, double[] b, double[] c, double[] d) {
+        double[] a3 = Vec.cross(a, b), c3 = Vec.cross(c, d);
+        double[][] r = new double[3][3];
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                r[i][j] = c[i] * a[j] + d[i] * b[j] + c3[i] * a3[j];
+            }
+        }
+        return r;
+    }
+
+    static Rigid place(double[][] r, double[] jawCentreInGripper, double[] target) {
+        double[] rj = {
+            r[0][0] * jawCentreInGripper[0] + r[0][1] * jawCentreInGripper[1] + r[0][2] * jawCentreInGripper[2],
+            r[1][0] * jawCentreInGripper[0] + r[1][1] * jawCentreInGripper[1] + r[1][2] * jawCentreInGripper[2],
+            r[2][0] * jawCentreInGripper[0] + r[2][1] * jawCentreInGripper[1] + r[2][2] * jawCentreInGripper[2]};
+        double[] t = Vec.sub(target, rj);
+        return Rigid.fromColumns(new double[] {r[0][0], r[1][0], r[2][0]}, new double[] {r[0][1], r[1][1], r[2][1]},
+                new double[] {r[0][2], r[1][2], r[2][2]}, t);
+    }
+
+    /** Orthonormalises {@code b} against the unit {@code a}. */
+    static double[] orthogonalTo(double[] a, double[] b) {
+        return Vec.unit(Vec.addScaled(b, a, -Vec.dot(a, b)));
+    }
+
+    /**
+     * The root of the increasing {@code h} on the joint's range: where closing fingers first touch
+     * (or opening ones, from inside). NaN when {@code h} has no root there.
+     */
+    static double solve(DoubleUnaryOperator h, double lower, double upper) {
+        double lo = lower, hi = upper;
+        double hl = h.applyAsDouble(lo), hh = h.applyAsDouble(hi);
+        if (hl > 1e-9 || hh < -1e-9) {
+            return Double.NaN;
+        }
+        for (int i = 0; i < 100 && hi - lo > 1e-12; i++) {
+            double mid = (lo + hi) / 2;
+            if (h.applyAsDouble(mid) < 0) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        return (lo + hi) / 2;
+    }
+
+    /** Two fingers with joints: the common joint (both move together, each by half the jaw opening). */
+    private static GripperModel.Joint fingerJoint(List<GripperModel.Pad> pads) {
+        if (pads.size() != 2) {
+            throw new PlanningException("a parallel grasp needs two face lists (one per finger), found " + pads.size());
+        }
+        GripperModel.Joint j = pads.get(0).link().joint();
+        GripperModel.Joint k = pads.get(1).link().joint();
+        if (j == null || k == null) {
+            throw new PlanningException("the fingers of a parallel grasp need prismatic joints (swdl:drivenBy)");
+        }
+        return new GripperModel.Joint(j.axis(), j.drawnValue(), Math.max(j.lower(), k.lower()), Math.min(j.upper(), k.upper()));
+    }
+
+    /** The pre-grasp joint value: the fingers stand off their contacts by {@link #RELEASE}. */
+    private static double preGrasp(double q, boolean releaseByOpening, GripperModel.Joint joint) {
+        return releaseByOpening ? Math.min(joint.upper(), q + RELEASE) : Math.max(joint.lower(), q - RELEASE);
+    }
+
+    /**
+     * Sample points of a 2D region: its innermost point (the centre of its largest inscribed
+     * circle) and a 3×3 grid, all at least {@code margin} inside; a negative margin means half the
+     * inradius, capped at {@link #MARGIN}. Empty when the region leaves no such point.
+     */
+    static List<double[]> samplePoints(Geometry region, double margin) {
+        List<double[]> points = new ArrayList<>();
+        if (region.isEmpty() || region.getArea() <= 0) {
+            return points;
+        }
+        var box = region.getEnvelopeInternal();
+        // the circle's precision: a coarse one is as good a sample and far cheaper to find
+        MaximumInscribedCircle circle = new MaximumInscribedCircle(region,
+                Math.max(0.05, Math.max(box.getWidth(), box.getHeight()) / 400));
+        double radius = circle.getRadiusLine().getLength();
+        if (margin < 0) {
+            margin = Math.min(MARGIN, radius / 2);
+        }
+        if (radius < margin) {
+            return points;
+        }
+        Coordinate centre = circle.getCenter().getCoordinate();
+        points.add(new double[] {centre.x, centre.y});
+        Geometry eroded = margin > 0 ? region.buffer(-margin, 8) : region;
+        if (eroded.isEmpty()) {
+            return points;
+        }
+        var env = eroded.getEnvelopeInternal();
+        double e = 1e-6;
+        var located = new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(eroded);
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                double x = env.getMinX() + e + (env.getWidth() - 2 * e) * i / 2.0;
+                double y = env.getMinY() + e + (env.getHeight() - 2 * e) * j / 2.0;
+                if (located.locate(new Coordinate(x, y)) != org.locationtech.jts.geom.Location.EXTERIOR
+                        && Math.hypot(x - centre.x, y - centre.y) > 1e-3) {
+                    points.add(new double[] {x, y});
+                }
+            }
+        }
+        return points;
+    }
+
+    private static double[] v(Vector3D v) {
+        return new double[] {v.getX(), v.getY(), v.getZ()};
+    }
+
+    /** The region of a pad (its planar faces, united) in the frame of its first face. */
+    private static Geometry padRegion(GripperModel.Pad pad) {
+        FaceGeometry first = pad.faces().get(0);
+        Geometry union = first.region();
+        for (int i = 1; i < pad.faces().size(); i++) {
+            FaceGeometry f = pad.faces().get(i);
+            union = union.union(Polygons.transform(f.region(), f.projection().affineInto(first.projection())));
+        }
+        return union;
+    }
+
+    /**
+     * The affine map from the 2D frame of {@code source} (a pad face, placed by {@code placement})
+     * to the 2D frame of {@code target} (a part face), for pads lying in the part face's plane.
+     */
+    private static double[] map(PlanarProjection source, Rigid placement, PlanarProjection target) {
+        double[][] p = new double[3][];
+        double[][] uv = {{0, 0}, {1, 0}, {0, 1}};
+        for (int i = 0; i < 3; i++) {
+            double[] world = placement.point(v(source.point(uv[i][0], uv[i][1])));
+            p[i] = target.project(world[0], world[1], world[2]);
+        }
+        return new double[] {p[1][0] - p[0][0], p[2][0] - p[0][0], p[0][0], p[1][1] - p[0][1], p[2][1] - p[0][1], p[0][1]};
+    }
+
+    /** Area of the pad's region (placed) that lies on the face region. */
+    private static double contactArea(Geometry padRegion, FaceGeometry padFace, Rigid placement, FaceGeometry face) {
+        Geometry mapped = Polygons.transform(padRegion, map(padFace.projection(), placement, face.projection()));
+        return mapped.intersection(face.region()).getArea();
+    }
+
+    // ------------------------------------------------------------------ planar parallel
+
+    private final class PlanarPair extends Kind {
+        private final List<GripperModel.Pad> pads;
+        private final Condition condition;
+        private Geometry[] padRegions;
+
+        PlanarPair(List<GripperModel.Pad> pads, Condition condition) {
+            this.pads = pads;
+            this.condition = condition;
+        }
+
+        @Override
+        void sample() {
+            if (condition.faces().size() != 2) {
+                throw new PlanningException("a planar parallel grasp needs a condition of two faces");
+            }
+            joint = fingerJoint(pads);
+            FaceGeometry a = condition.faces().get(0), b = condition.faces().get(1);
+            double[] nA = v(a.outwardNormal());
+            PlanarProjection frame = a.projection();
+            Geometry overlap = a.region().intersection(Polygons.transform(b.region(), b.projection().affineInto(frame)));
+            double gap = Vec.dot(nA, Vec.sub(v(b.planePoint()), v(a.planePoint())));
+            double distance = Math.abs(gap);
+            GripperModel.Pad left = pads.get(0), right = pads.get(1);
+            double[] c = left.link().placement().direction(v(left.faces().get(0).outwardNormal()));
+            double[] cl = left.centroid(), cr = right.centroid();
+            DoubleUnaryOperator separation = q -> Math.abs(Vec.dot(c,
+                    Vec.sub(right.link().at(q).point(cr), left.link().at(q).point(cl))));
+            double q = solve(x -> separation.applyAsDouble(x) - distance, joint.lower(), joint.upper());
+            if (Double.isNaN(q)) {
+                drop(String.format(Locale.ROOT, "the faces are %.3f mm apart, beyond what the fingers' joints reach", distance));
+                return;
+            }
+            // the pad pushes along its outward normal; against the opening direction it is released by opening
+            boolean releaseByOpening = Vec.dot(c, left.link().joint().axis()) < 0;
+            double qPre = preGrasp(q, releaseByOpening, joint);
+            double[] jaw = Vec.scale(Vec.add(left.link().at(q).point(cl), right.link().at(q).point(cr)), 0.5);
+            double[] approachAxis = orthogonalTo(c, gripper.approachAxis);
+            padRegions = new Geometry[] {padRegion(left), padRegion(right)};
+            List<double[]> points = samplePoints(overlap, -1);
+            if (points.isEmpty()) {
+                drop("the faces do not overlap");
+                return;
+            }
+            double[] u0 = Vec.addScaled(settings.idealApproach(), nA, -Vec.dot(settings.idealApproach(), nA));
+            u0 = Vec.norm(u0) < 1e-9 ? Vec.perpendicular(nA) : Vec.unit(u0);
+            for (int p = 0; p < points.size(); p++) {
+                double[] onA = v(frame.point(points.get(p)[0], points.get(p)[1]));
+                double[] mid = Vec.addScaled(onA, nA, gap / 2);
+                for (int k = 0; k < ANGLE_STEPS; k++) {
+                    double[] approach = Vec.rotate(u0, nA, 2 * Math.PI * k / ANGLE_STEPS);
+                    for (int flip = 0; flip < 2; flip++) {
+                        // the left pad's outward normal goes against the outward normal of the face it lies on
+                        double[] leftOnto = flip == 0 ? Vec.neg(nA) : nA;
+                        double[][] r = rotation(c, approachAxis, leftOnto, approach);
+                        Rigid pose = place(r, jaw, mid);
+                        candidates.add(new Candidate(String.format(Locale.ROOT, "s%d-r%02d-%s", p + 1, k, flip == 0 ? "a" : "b"),
+                                pose, q, qPre, approach, mid));
+                    }
+                }
+            }
+        }
+
+        @Override
+        ModePlan.Term contact(Candidate cand) {
+            boolean flip = cand.id().endsWith("-b");
+            FaceGeometry a = condition.faces().get(flip ? 1 : 0), b = condition.faces().get(flip ? 0 : 1);
+            double area = Double.POSITIVE_INFINITY;
+            FaceGeometry[] faces = {a, b};
+            for (int i = 0; i < 2; i++) {
+                GripperModel.Pad pad = pads.get(i);
+                Rigid placement = cand.pose().then(pad.link().at(cand.q()));
+                area = Math.min(area, contactArea(padRegions[i], pad.faces().get(0), placement, faces[i]));
+            }
+            return new ModePlan.Term("padContactArea", area);
+        }
+
+        @Override
+        double contactQuality(ModePlan.Term contact) {
+            double padArea = Math.min(padRegions[0].getArea(), padRegions[1].getArea());
+            return Math.min(1, contact.value() / padArea);
+        }
+    }
+
+    // ------------------------------------------------------------------ along a cylinder's axis
+
+    private final class AlongAxis extends Kind {
+        private final List<GripperModel.Pad> pads;
+        private final Condition condition;
+        /** Pins in a bore (pads convex cylinders pressing outwards), else a V-notch on a shaft. */
+        private final boolean pins;
+        private double padLength;
+        private double t0, t1;
+
+        AlongAxis(List<GripperModel.Pad> pads, Condition condition, boolean pins) {
+            this.pads = pads;
+            this.condition = condition;
+            this.pins = pins;
+        }
+
+        @Override
+        void sample() {
+            FaceGeometry face = condition.faces().get(0);
+            if (!(face.surface() instanceof Surface.Cylinder cyl) || cyl.axis() == null || cyl.position() == null) {
+                throw new PlanningException("face " + face.name() + " is not on a cylinder with an axis");
+            }
+            joint = fingerJoint(pads);
+            double[] u = Vec.unit(v(cyl.axis()));
+            double[] p0 = v(cyl.position());
+            double r = cyl.radius();
+            double[] tri = face.triangleArray();
+            t0 = Double.POSITIVE_INFINITY;
+            t1 = Double.NEGATIVE_INFINITY;
+            for (int i = 0; i < tri.length; i += 3) {
+                double t = Vec.dot(Vec.sub(Vec.at(tri, i), p0), u);
+                t0 = Math.min(t0, t);
+                t1 = Math.max(t1, t);
+            }
+            GripperModel.Pad left = pads.get(0), right = pads.get(1);
+            double[] a = gripper.approachAxis;
+            double[] c = orthogonalTo(a, left.link().joint().axis());
+            double[] b = Vec.cross(a, c);
+            double[] cl = left.centroid(), cr = right.centroid();
+            java.util.function.DoubleFunction<double[]> jawAt = q ->
+                    Vec.scale(Vec.add(left.link().at(q).point(cl), right.link().at(q).point(cr)), 0.5);
+            DoubleUnaryOperator h = pins
+                    ? q -> {
+                        double[] j = jawAt.apply(q);
+                        double reach = Double.NEGATIVE_INFINITY;
+                        for (GripperModel.Pad pad : pads) {
+                            for (FaceGeometry f : pad.faces()) {
+                                if (f.surface() instanceof Surface.Cylinder pin) {
+                                    double[] axisPoint = pad.link().at(q).point(v(pin.position()));
+                                    double[] off = Vec.sub(axisPoint, j);
+                                    reach = Math.max(reach, Math.hypot(Vec.dot(off, c), Vec.dot(off, b)) + pin.radius());
+                                }
+                            }
+                        }
+                        return reach - r;
+                    }
+                    : q -> {
+                        double[] j = jawAt.apply(q);
+                        double nearest = Double.POSITIVE_INFINITY;
+                        for (GripperModel.Pad pad : pads) {
+                            for (FaceGeometry f : pad.faces()) {
+                                nearest = Math.min(nearest, distanceToSection(pad.link().at(q).points(f.triangleArray()), j, c, b));
+                            }
+                        }
+                        return nearest - r;
+                    };
+            if (pins && pads.stream().flatMap(p -> p.faces().stream()).noneMatch(f -> f.surface() instanceof Surface.Cylinder)) {
+                throw new PlanningException("the pins of a cylindrical grasp must be cylindrical faces");
+            }
+            double q = solve(h, joint.lower(), joint.upper());
+            if (Double.isNaN(q)) {
+                drop(String.format(Locale.ROOT, "a %s of radius %.3f mm is beyond what the fingers' joints reach",
+                        pins ? "bore" : "shaft", r));
+                return;
+            }
+            double qPre = preGrasp(q, !pins, joint);
+            double[] jaw = jawAt.apply(q);
+            // axial extent of the pads relative to the jaw centre, along the approach axis
+            padLength = Double.POSITIVE_INFINITY;
+            double[][] extents = new double[2][];
+            for (int i = 0; i < 2; i++) {
+                double[] t = pads.get(i).link().at(q).points(pads.get(i).triangles());
+                double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+                for (int k = 0; k < t.length; k += 3) {
+                    double e = Vec.dot(Vec.sub(Vec.at(t, k), jaw), a);
+                    lo = Math.min(lo, e);
+                    hi = Math.max(hi, e);
+                }
+                extents[i] = new double[] {lo, hi};
+                padLength = Math.min(padLength, hi - lo);
+            }
+            double length = t1 - t0;
+            double m = Math.min(MARGIN, length / 4);
+            List<Double> positions = new ArrayList<>();
+            for (double t : new double[] {t0 + m, (t0 + t1) / 2, t1 - m}) {
+                if (positions.stream().noneMatch(x -> Math.abs(x - t) < 1e-6)) {
+                    positions.add(t);
+                }
+            }
+            double[] w0 = Vec.perpendicular(u);
+            double[] jaw2 = jaw;
+            for (int p = 0; p < positions.size(); p++) {
+                double t = positions.get(p);
+                double[] centre = Vec.addScaled(p0, u, t);
+                for (int k = 0; k < ANGLE_STEPS; k++) {
+                    double[] w = Vec.rotate(w0, u, 2 * Math.PI * k / ANGLE_STEPS);
+                    for (int s = 0; s < 2; s++) {
+                        double[] approach = s == 0 ? Vec.neg(u) : u;
+                        double[][] rot = rotation(c, a, w, approach);
+                        Rigid pose = place(rot, jaw2, centre);
+                        String id = String.format(Locale.ROOT, "t%d-r%02d-%s", p + 1, k, s == 0 ? "a" : "b");
+                        if (!contactsOnFace(pose, q, face, r, centre, u)) {
+                            drop("the contacts miss the face");
+                            continue;
+                        }
+                        candidates.add(new Candidate(id, pose, q, qPre, approach, centre));
+                    }
+                }
+            }
+        }
+
+        /** The contact points of the fingers at the jaw centre's cross-section lie on the face. */
+        private boolean contactsOnFace(Rigid pose, double q, FaceGeometry face, double r, double centre[], double[] u) {
+            double tolerance = Math.max(0.05, 0.01 * r);
+            for (GripperModel.Pad pad : pads) {
+                Rigid placement = pose.then(pad.link().at(q));
+                double[] t = placement.points(pad.triangles());
+                // the pad's point nearest to (pins: farthest from) the axis, in the cross-section
+                double[] best = null;
+                double bestD = pins ? Double.NEGATIVE_INFINITY : Double.POSITIVE_INFINITY;
+                for (int i = 0; i < t.length; i += 3) {
+                    double[] off = Vec.sub(Vec.at(t, i), centre);
+                    double[] radial = Vec.addScaled(off, u, -Vec.dot(off, u));
+                    double d = Vec.norm(radial);
+                    if (pins ? d > bestD : d < bestD) {
+                        bestD = d;
+                        best = radial;
+                    }
+                }
+                if (best == null || Vec.norm(best) < 1e-9) {
+                    return false;
+                }
+                double[] contact = Vec.addScaled(centre, Vec.unit(best), r);
+                if (distanceToFace(contact, face) > tolerance) {
+                    return false;
+                }
+            }
+            return true;
+        }
+
+        @Override
+        ModePlan.Term contact(Candidate cand) {
+            double[] u = v(((Surface.Cylinder) condition.faces().get(0).surface()).axis()).clone();
+            u = Vec.unit(u);
+            double[] p0 = v(((Surface.Cylinder) condition.faces().get(0).surface()).position());
+            double length = Double.POSITIVE_INFINITY;
+            for (GripperModel.Pad pad : pads) {
+                double[] t = cand.pose().then(pad.link().at(cand.q())).points(pad.triangles());
+                double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+                for (int i = 0; i < t.length; i += 3) {
+                    double e = Vec.dot(Vec.sub(Vec.at(t, i), p0), u);
+                    lo = Math.min(lo, e);
+                    hi = Math.max(hi, e);
+                }
+                length = Math.min(length, Math.max(0, Math.min(hi, t1) - Math.max(lo, t0)));
+            }
+            return new ModePlan.Term("padContactLength", length);
+        }
+
+        @Override
+        double contactQuality(ModePlan.Term contact) {
+            return Math.min(1, contact.value() / padLength);
+        }
+    }
+
+    /** Distance, in the cross-section (basis c, b) through {@code centre}, from the centre to the points' hull segment. */
+    private static double distanceToSection(double[] points, double[] centre, double[] c, double[] b) {
+        // a flank parallel to the axis is a segment in the cross-section: its extreme points
+        double[][] p2 = new double[points.length / 3][];
+        for (int i = 0; i < p2.length; i++) {
+            double[] off = Vec.sub(Vec.at(points, i * 3), centre);
+            p2[i] = new double[] {Vec.dot(off, c), Vec.dot(off, b)};
+        }
+        double best = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < p2.length; i++) {
+            for (int j = i + 1; j < p2.length; j++) {
+                best = Math.min(best, segmentDistance(p2[i], p2[j]));
+            }
+        }
+        return best;
+    }
+
+    private static double segmentDistance(double[] p, double[] q) {
+        double dx = q[0] - p[0], dy = q[1] - p[1];
+        double len2 = dx * dx + dy * dy;
+        double s = len2 < 1e-18 ? 0 : Math.max(0, Math.min(1, -(p[0] * dx + p[1] * dy) / len2));
+        return Math.hypot(p[0] + s * dx, p[1] + s * dy);
+    }
+
+    static double distanceToFace(double[] point, FaceGeometry face) {
+        double[] t = face.triangleArray();
+        double best = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < t.length; i += 9) {
+            best = Math.min(best, TriangleMesh.pointTriangleDistance(point, t, i));
+        }
+        return best;
+    }
+
+    // ------------------------------------------------------------------ vacuum suction
+
+    private final class Suction extends Kind {
+        private final List<GripperModel.Pad> pads;
+        private final Condition condition;
+        private Geometry cup;
+
+        Suction(List<GripperModel.Pad> pads, Condition condition) {
+            this.pads = pads;
+            this.condition = condition;
+        }
+
+        @Override
+        void sample() {
+            if (pads.size() != 1) {
+                throw new PlanningException("a suction grasp needs one face list (the cup), found " + pads.size());
+            }
+            FaceGeometry face = condition.faces().get(0);
+            GripperModel.Pad pad = pads.get(0);
+            double[] nFace = v(face.outwardNormal());
+            double[] nCup = pad.link().placement().direction(v(pad.faces().get(0).outwardNormal()));
+            double[] cupCentre = pad.link().placement().point(pad.centroid());
+            double radius = 0;
+            double[] t = pad.link().placement().points(pad.triangles());
+            for (int i = 0; i < t.length; i += 3) {
+                double[] off = Vec.sub(Vec.at(t, i), cupCentre);
+                radius = Math.max(radius, Vec.norm(Vec.addScaled(off, nCup, -Vec.dot(off, nCup))));
+            }
+            cup = padRegion(pad);
+            List<double[]> points = samplePoints(face.region(), radius + 1e-3);
+            if (points.isEmpty()) {
+                drop(String.format(Locale.ROOT, "no point of the face holds the whole cup (radius %.3f mm): holes or edges under it everywhere", radius));
+                return;
+            }
+            double[] e = Vec.perpendicular(nCup);
+            double[] ref = Vec.perpendicular(nFace);
+            double[] approach = Vec.neg(nFace);
+            PlanarProjection frame = face.projection();
+            for (int p = 0; p < points.size(); p++) {
+                double[] s = v(frame.point(points.get(p)[0], points.get(p)[1]));
+                for (int k = 0; k < 4; k++) {
+                    double[] target = Vec.rotate(ref, nFace, Math.PI / 2 * k);
+                    double[][] r = rotation(nCup, e, Vec.neg(nFace), target);
+                    Rigid pose = place(r, cupCentre, s);
+                    candidates.add(new Candidate(String.format(Locale.ROOT, "c%d-r%d", p + 1, k), pose, 0, 0, approach, s));
+                }
+            }
+        }
+
+        @Override
+        ModePlan.Term contact(Candidate cand) {
+            GripperModel.Pad pad = pads.get(0);
+            Rigid placement = cand.pose().then(pad.link().at(0));
+            double covered = contactArea(cup, pad.faces().get(0), placement, condition.faces().get(0));
+            return new ModePlan.Term("suctionCoverage", covered / cup.getArea());
+        }
+
+        @Override
+        double contactQuality(ModePlan.Term contact) {
+            return Math.min(1, contact.value());
+        }
+    }
+}

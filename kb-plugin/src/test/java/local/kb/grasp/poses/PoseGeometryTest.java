@@ -1,0 +1,339 @@
+package local.kb.grasp.poses;
+
+import static local.kb.grasp.poses.IndependentGeometry.d;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeSet;
+
+import org.eclipse.rdf4j.model.Literal;
+import org.eclipse.rdf4j.query.BindingSet;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+
+import static local.kb.grasp.poses.IndependentGeometry.*;
+
+/**
+ * Every stored collision-free pose of every demo part with the Schunk gripper, checked by the
+ * test's own geometry (not the planner's): the finger contact faces lie on the condition's faces
+ * (planar: coplanar within 0.05 mm and 0.5°, the pad overlapping the face region; cylindrical: the
+ * pins reach the bore wall, the notch flanks touch the shaft), the jaw opening is the distance of
+ * the finger frames and, from outside, the condition's distance; no link penetrates the part or
+ * the table or holds it (or is held by it); and the way there is free: the fingers closing from
+ * the pre-grasp opening (every 0.5 mm) and the whole gripper along the approach (every 2 mm).
+ */
+class PoseGeometryTest {
+    private static PlanningStore kb;
+    private static final Map<String, List<double[][]>> SHAPES = new HashMap<>();
+
+    @BeforeAll
+    static void plan() {
+        kb = new PlanningStore();
+        for (String part : PlanningStore.DEMO_PARTS) {
+            kb.plan(PlanningStore.GRASP + part, PlanningStore.SCHUNK);
+        }
+    }
+
+    @AfterAll
+    static void close() {
+        kb.close();
+    }
+
+    private static List<double[][]> shape(String owner, boolean isFace) {
+        return SHAPES.computeIfAbsent(owner, o -> triangles(kb, o, isFace));
+    }
+
+    record Pose(String mode, String pose, double jaw, double pre, double[] approach, double distance, double[] gripper,
+            Map<String, double[]> links) {}
+
+    @ParameterizedTest
+    @ValueSource(strings = {"CubeBlock", "CylinderBasic", "GraspDevObj", "BearingRing", "SlottedBlock", "FlangedShaft"})
+    void everyCollisionFreePoseHoldsThePartWithoutCollision(String part) {
+        String object = PlanningStore.GRASP + part;
+        List<double[][]> partMesh = shape(object, false);
+        double table = minZ(partMesh);
+        Map<String, Pose> poses = poses(object);
+        Map<String, String[]> modes = new HashMap<>(); // mode -> capability, condition, condition class
+        for (BindingSet b : kb.forPair("planning/modes.rq", object, PlanningStore.SCHUNK)) {
+            modes.put(b.getValue("mode").stringValue(), new String[] {b.getValue("capability").stringValue(),
+                b.getValue("condition").stringValue(), b.getValue("conditionClass").stringValue()});
+        }
+        Map<String, double[]> axes = jointAxes();
+        List<String> problems = new ArrayList<>();
+        for (Pose p : poses.values()) {
+            String[] mode = modes.get(p.mode());
+            String where = p.pose().replaceAll(".*#", "");
+            Map<String, List<String>> padFaces = padFaces(mode[0]);
+            // the fingers' frames are the jaws: their distance is the jaw opening
+            List<String> fingers = new ArrayList<>(new TreeSet<>(padFaces.keySet()));
+            double[] o1 = origin(p.links().get(fingers.get(0))), o2 = origin(p.links().get(fingers.get(1)));
+            if (Math.abs(norm(sub(o1, o2)) - p.jaw()) > 1e-6) {
+                problems.add(where + ": finger frames " + norm(sub(o1, o2)) + " apart, jaw opening " + p.jaw());
+            }
+            String conditionClass = mode[2];
+            List<String> faces = conditionFaces(mode[1]);
+            if (conditionClass.endsWith("TwoParallelPlanarFacesOutwards") || conditionClass.endsWith("TwoParallelPlanarFacesInwards")) {
+                if (conditionClass.endsWith("Outwards")) {
+                    double distance = number(mode[1], "http://kb.local/rest/kb/cad.owl#distanceEuclidean");
+                    if (Math.abs(distance - p.jaw()) > 1e-6) {
+                        problems.add(where + ": jaw opening " + p.jaw() + " but the faces are " + distance + " apart");
+                    }
+                }
+                List<String> covered = new ArrayList<>();
+                for (String finger : fingers) {
+                    String on = padOnFace(p.links().get(finger), padFaces.get(finger), faces);
+                    if (on == null) {
+                        problems.add(where + ": the pad of " + finger + " lies on none of " + faces);
+                    } else {
+                        covered.add(on);
+                    }
+                }
+                if (covered.size() == 2 && covered.get(0).equals(covered.get(1))) {
+                    problems.add(where + ": both pads on " + covered.get(0));
+                }
+            } else {
+                double radius = number(mode[1], "http://kb.local/rest/kb/cad.owl#radius");
+                double[][] axis = axis(faces.get(0));
+                for (String finger : fingers) {
+                    double reach = radialReach(p.links().get(finger), padFaces.get(finger), axis, conditionClass.endsWith("Inwards"));
+                    if (Math.abs(reach - radius) > 0.05) {
+                        problems.add(where + ": the contact of " + finger + " is " + reach + " from the axis, radius " + radius);
+                    }
+                }
+            }
+            // no collision at the grasp
+            for (Map.Entry<String, double[]> link : p.links().entrySet()) {
+                String hit = collision(placed(link.getValue(), shape(link.getKey(), false), new double[3]), partMesh, table);
+                if (hit != null) {
+                    problems.add(where + ": " + link.getKey().replaceAll(".*#", "") + " hits the " + hit + " at the grasp");
+                }
+            }
+            // closing from the pre-grasp opening, then the approach from the pre-grasp pose
+            String path = pathCollision(p, axes, partMesh, table);
+            if (path != null) {
+                problems.add(where + ": " + path);
+            }
+        }
+        assertTrue(problems.isEmpty(), problems.size() + " problems:\n" + String.join("\n", problems.stream().limit(30).toList()));
+    }
+
+    /**
+     * By hand: the cube, the grasp-dev object, the ring (pins in its bore, the fingers' plates above
+     * it) and the slotted block have faces the fingers reach from above or the side. The cylinder
+     * and the flanged shaft stand upright: their planar pairs have a face on the table, and the
+     * V-notch must run along the shaft, but the left finger's notch ends in a cap at 40 mm with a
+     * solid pin beyond it, right where an upright shaft continues (the flange is too short: the
+     * fingers reach into the table): valid, not executable.
+     */
+    @org.junit.jupiter.api.Test
+    void whichDemoPartsTheSchunkCanHold() {
+        for (String part : PlanningStore.DEMO_PARTS) {
+            List<BindingSet> grasps = kb.forPair("planning/grasps.rq", PlanningStore.GRASP + part, PlanningStore.SCHUNK);
+            boolean expected = !part.equals("CylinderBasic") && !part.equals("FlangedShaft");
+            assertEquals(expected, !grasps.isEmpty(), part + " has grasps");
+        }
+        for (String part : List.of("CylinderBasic", "FlangedShaft")) {
+            for (BindingSet b : kb.forPair("planning/modes.rq", PlanningStore.GRASP + part, PlanningStore.SCHUNK)) {
+                if (!((Literal) b.getValue("isValid")).booleanValue()) {
+                    continue;
+                }
+                String reason = b.getValue("reason").stringValue();
+                // the long shafts (CylinderBasic's, FlangedShaft's Face4) meet the left finger's pin; the
+                // 10 mm flange is shorter than the fingers, which then reach into the table
+                boolean longShaft = b.getValue("capability").stringValue().contains("VShapedNotch")
+                        && !b.getValue("condition").stringValue().endsWith("Face2");
+                assertTrue(longShaft ? reason.contains("FingerLeft hits the part") : reason.contains("hits the table"),
+                        part + " " + b.getValue("mode") + ": " + reason);
+            }
+        }
+    }
+
+    private static String pathCollision(Pose p, Map<String, double[]> axes, List<double[][]> part, double table) {
+        int closingSteps = (int) Math.ceil(Math.abs(p.pre() - p.jaw()) / 0.5);
+        for (int i = 0; i <= closingSteps; i++) {
+            double opening = closingSteps == 0 ? p.jaw() : p.jaw() + (p.pre() - p.jaw()) * i / closingSteps;
+            String hit = gripperAt(p, axes, opening, new double[3], part, table);
+            if (hit != null) {
+                return hit + " closing at opening " + opening;
+            }
+        }
+        int steps = (int) Math.ceil(p.distance() / 2);
+        for (int i = 0; i <= steps; i++) {
+            double[] back = scale(p.approach(), -p.distance() * i / steps);
+            String hit = gripperAt(p, axes, p.pre(), back, part, table);
+            if (hit != null) {
+                return hit + " on the approach, " + (p.distance() * i / steps) + " mm before the grasp";
+            }
+        }
+        return null;
+    }
+
+    /** The gripper with the fingers at {@code opening} (moved along their joint axes), shifted by {@code shift}. */
+    private static String gripperAt(Pose p, Map<String, double[]> axes, double opening, double[] shift,
+            List<double[][]> part, double table) {
+        for (Map.Entry<String, double[]> link : p.links().entrySet()) {
+            double[] axis = axes.get(link.getKey());
+            double[] move = axis == null ? new double[3] : scale(rotate(p.gripper(), axis), (opening - p.jaw()) / 2);
+            String hit = collision(placed(link.getValue(), shape(link.getKey(), false), add(move, shift)), part, table);
+            if (hit != null) {
+                return link.getKey().replaceAll(".*#", "") + " hits the " + hit;
+            }
+        }
+        return null;
+    }
+
+    private static double[] origin(double[] m) {
+        return new double[] {m[3], m[7], m[11]};
+    }
+
+    /** The condition face the placed pad lies on: coplanar within 0.05 mm and 0.5°, overlapping its region. */
+    private static String padOnFace(double[] placement, List<String> padFaces, List<String> faces) {
+        for (String face : faces) {
+            List<double[][]> faceTris = shape(face, true);
+            double[] n = normal(faceTris.get(0));
+            boolean coplanar = true, overlaps = false;
+            for (String padFace : padFaces) {
+                for (double[][] t : placed(placement, shape(padFace, true), new double[3])) {
+                    double angle = Math.toDegrees(Math.acos(Math.max(-1, Math.min(1, -dot(normal(t), n)))));
+                    if (angle > 0.5) {
+                        coplanar = false;
+                    }
+                    for (double[] corner : t) {
+                        if (Math.abs(dot(n, sub(corner, faceTris.get(0)[0]))) > 0.05) {
+                            coplanar = false;
+                        }
+                    }
+                    for (double[] s : samples(t, 6)) {
+                        for (double[][] ft : faceTris) {
+                            if (overTriangle(s, ft, normal(ft), 1e-6)) {
+                                overlaps = true;
+                            }
+                        }
+                    }
+                }
+            }
+            if (coplanar && overlaps) {
+                return face;
+            }
+        }
+        return null;
+    }
+
+    /** Pins (bore): the pad's farthest point from the axis; notch (shaft): its nearest. Within the face's length. */
+    private static double radialReach(double[] placement, List<String> padFaces, double[][] axis, boolean bore) {
+        double best = bore ? Double.NEGATIVE_INFINITY : Double.POSITIVE_INFINITY;
+        for (String padFace : padFaces) {
+            for (double[][] t : placed(placement, shape(padFace, true), new double[3])) {
+                for (double[] s : samples(t, 12)) {
+                    double[] off = sub(s, axis[0]);
+                    double along = dot(off, axis[1]);
+                    if (along < axis[2][0] - 1e-6 || along > axis[2][1] + 1e-6) {
+                        continue;
+                    }
+                    double r = norm(sub(off, scale(axis[1], along)));
+                    best = bore ? Math.max(best, r) : Math.min(best, r);
+                }
+            }
+        }
+        return best;
+    }
+
+    /** A cylindrical face's axis: point, unit direction, and the face's extent along it {min, max}. */
+    private static double[][] axis(String face) {
+        BindingSet b = kb.select("""
+                PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
+                SELECT * WHERE { <""" + face + """
+                > cad:representedBy ?s . ?s cad:position ?p ; cad:directionZ ?d .
+                  ?p cad:x ?px ; cad:y ?py ; cad:z ?pz . ?d cad:x ?dx ; cad:y ?dy ; cad:z ?dz . }""").get(0);
+        double[] p = {d(b, "px"), d(b, "py"), d(b, "pz")};
+        double[] u = {d(b, "dx"), d(b, "dy"), d(b, "dz")};
+        u = scale(u, 1 / norm(u));
+        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+        for (double[][] t : shape(face, true)) {
+            for (double[] c : t) {
+                lo = Math.min(lo, dot(sub(c, p), u));
+                hi = Math.max(hi, dot(sub(c, p), u));
+            }
+        }
+        return new double[][] {p, u, {lo, hi}};
+    }
+
+    private static Map<String, Pose> poses(String object) {
+        Map<String, double[]> gripperPoses = new HashMap<>();
+        for (BindingSet b : kb.forPair("planning/grasps.rq", object, PlanningStore.SCHUNK)) {
+            gripperPoses.put(b.getValue("pose").stringValue(), matrix(b, "a"));
+        }
+        Map<String, Pose> poses = new LinkedHashMap<>();
+        for (BindingSet b : kb.forPair("planning/poses.rq", object, PlanningStore.SCHUNK)) {
+            if (!((Literal) b.getValue("isCollisionFree")).booleanValue()) {
+                continue;
+            }
+            String pose = b.getValue("pose").stringValue();
+            Pose p = poses.computeIfAbsent(pose, k -> new Pose(b.getValue("mode").stringValue(), pose,
+                    d(b, "jawOpening"), d(b, "preGraspJawOpening"),
+                    new double[] {d(b, "approachX"), d(b, "approachY"), d(b, "approachZ")}, d(b, "approachDistance"),
+                    gripperPoses.get(pose), new LinkedHashMap<>()));
+            p.links().put(b.getValue("link").stringValue(), matrix(b, "l"));
+        }
+        for (Pose p : poses.values()) {
+            assertTrue(p.gripper() != null, p.pose() + " is in grasps.rq");
+            assertEquals(3, p.links().size(), p.pose() + ": body and two fingers");
+        }
+        return poses;
+    }
+
+    static double[] matrix(BindingSet b, String prefix) {
+        double[] m = new double[16];
+        for (int r = 0; r < 4; r++) {
+            for (int c = 0; c < 4; c++) {
+                m[r * 4 + c] = d(b, prefix + (r + 1) + (c + 1));
+            }
+        }
+        return m;
+    }
+
+    /** finger → its contact faces, for one capability (the capability's face lists). */
+    private static Map<String, List<String>> padFaces(String capability) {
+        Map<String, List<String>> out = new HashMap<>();
+        for (BindingSet b : kb.select("""
+                PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
+                SELECT ?finger ?face WHERE { <""" + capability + """
+                > cad:contains ?list . ?list cad:contains ?face ; cad:containedBy ?finger . }""")) {
+            out.computeIfAbsent(b.getValue("finger").stringValue(), k -> new ArrayList<>()).add(b.getValue("face").stringValue());
+        }
+        return out;
+    }
+
+    private static List<String> conditionFaces(String condition) {
+        List<String> faces = new ArrayList<>();
+        for (BindingSet b : kb.select("SELECT ?f WHERE { <" + condition + "> <http://kb.local/rest/kb/cad.owl#contains> ?f }")) {
+            faces.add(b.getValue("f").stringValue());
+        }
+        faces.sort(null);
+        return faces;
+    }
+
+    private static double number(String subject, String property) {
+        return d(kb.select("SELECT ?v WHERE { <" + subject + "> <" + property + "> ?v }").get(0), "v");
+    }
+
+    /** finger link → its joint axis (gripper root frame): where it moves when the jaw opens. */
+    private static Map<String, double[]> jointAxes() {
+        Map<String, double[]> out = new HashMap<>();
+        for (BindingSet b : kb.select("""
+                PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
+                PREFIX swdl: <http://kb.local/rest/kb/swdl.owl#>
+                SELECT ?finger ?x ?y ?z WHERE { ?finger swdl:drivenBy/swdl:axis ?a . ?a cad:x ?x ; cad:y ?y ; cad:z ?z . }""")) {
+            out.put(b.getValue("finger").stringValue(), new double[] {d(b, "x"), d(b, "y"), d(b, "z")});
+        }
+        return out;
+    }
+}

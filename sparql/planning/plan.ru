@@ -1,0 +1,349 @@
+# Plans grasp modes and poses and stores them (DESIGN.md "Grasp modes and poses"): for each
+# object and gripper, every match of a capability of the gripper with a geometric condition of
+# the object becomes a grasp:GraspMode (valid or not, with reasons); each valid mode gets its
+# collision-checked, scored poses from the plugin (kbf:graspPlan), executable or not (with the
+# reason); the modes are ranked per object and gripper.
+#
+# A client inserts `VALUES (?object ?gripper) { (<object> <gripper>) }` at EVERY
+# `#@restrict (?object ?gripper)` line; unchanged it plans every object with every gripper.
+# Planning again replaces that pair's earlier result (operation 1). Results of objects that lost
+# their shape are dropped on every run; annotation/no-grasp.ru drops an object's results when
+# its noGrasp faces change (see sparql/README.md, "Stale plans").
+#
+# Planner settings (constants in operation 5): the ideal approach direction (0, 0, -1), i.e.
+# from above, in the object's frame (the part stands upright on the table, +z up), and the
+# approach distance 40 mm. A client may change both numbers in the text.
+#
+# Why in rows of index VALUES: a SPARQL function returns one value, and a stock RDF4J Server
+# evaluates no property functions; so kbf:graspPlan packs a mode's poses into one string and
+# kbf:planValue reads it field by field, one row per pose (?k), per matrix (?m) and per term (?t).
+PREFIX rdf: <http://www.w3.org/1999/02/22-rdf-syntax-ns#>
+PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#>
+PREFIX owl: <http://www.w3.org/2002/07/owl#>
+PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
+PREFIX grasp: <http://kb.local/rest/kb/bd-thesis-dev.owl#>
+PREFIX smerobotics: <http://kb.local/rest/kb/smerobotics.owl#>
+PREFIX swdl: <http://kb.local/rest/kb/swdl.owl#>
+PREFIX kbf: <http://kb.local/rest/kb/functions#>
+
+# 1. forget the earlier results of the planned pairs, and every result whose object has no
+#    shape any more (the part was deleted); a saved grasp (grasp:SelectedGrasp) stays: pose
+#    IRIs are deterministic, so it points at the same pose again once that is planned again
+DELETE { ?node ?p ?o }
+WHERE {
+  {
+    #@restrict (?object ?gripper)
+    ?mode a grasp:GraspMode ; grasp:forObject ?object ; grasp:forGripper ?gripper .
+  }
+  UNION
+  {
+    ?mode a grasp:GraspMode ; grasp:forObject ?gone .
+    FILTER NOT EXISTS { ?gone smerobotics:shape ?anyShape }
+  }
+  ?mode (grasp:hasGraspPose|grasp:gripperPose|grasp:approachDirection|grasp:linkPlacement
+         |grasp:transformation|grasp:scoreTerm)* ?node .
+  ?node ?p ?o .
+} ;
+
+# 2. the modes: every match (capability of ?gripper × condition of ?object of the class the
+#    capability requires); valid when no face is noGrasp and every value check passes (a
+#    missing value fails). IRI: in the namespace of the condition's first face (by IRI string),
+#    from the condition's and the capability's local names and a hash of the capability IRI, so
+#    parts or grippers whose local names coincide never share a mode.
+INSERT {
+  ?mode a grasp:GraspMode ;
+    grasp:forObject ?object ;
+    grasp:forGripper ?gripper ;
+    grasp:usesCapability ?capability ;
+    grasp:usesCondition ?condition ;
+    grasp:isValid ?valid ;
+    grasp:isExecutable ?notExecutable .
+}
+WHERE {
+  #@restrict (?object ?gripper)
+  ?gripper grasp:hasGraspingCapability ?capability .
+  ?capability a ?capabilityClass .
+  ?capabilityClass rdfs:subClassOf ?requirement .
+  ?requirement owl:onProperty grasp:requiresGeometricCondition ;
+    owl:onClass ?conditionClass .
+  FILTER (isIRI(?capabilityClass))
+  ?object smerobotics:shape ?compound .
+  FILTER NOT EXISTS { ?chainNode swdl:succeedingLink|swdl:succeedingJoint ?object }
+  ?compound cad:contains ?solid .
+  ?solid cad:boundedBy ?shell .
+  ?shell cad:contains ?firstFace .
+  ?condition cad:contains ?firstFace ;
+    a ?conditionClass .
+  FILTER NOT EXISTS {
+    ?condition cad:contains ?otherFace .
+    FILTER (STR(?otherFace) < STR(?firstFace))
+  }
+  BIND (EXISTS { ?condition cad:contains ?noGraspFace . ?noGraspFace cad:noGrasp true } AS ?touchesNoGrasp)
+  BIND (EXISTS {
+    ?capability grasp:needsValueChecking ?check .
+    ?check grasp:valueToCheckProperty ?propertyText ;
+      grasp:rangeMin ?min ;
+      grasp:rangeMax ?max .
+    FILTER NOT EXISTS {
+      ?condition ?checkedProperty ?value .
+      FILTER (STR(?checkedProperty) = STR(?propertyText) && ?value >= ?min && ?value <= ?max)
+    }
+  } AS ?checkFails)
+  BIND (!?touchesNoGrasp && !?checkFails AS ?valid)
+  BIND (IF(?valid, ?unbound, false) AS ?notExecutable)
+  BIND (STR(?firstFace) AS ?faceText)
+  BIND (IF(CONTAINS(?faceText, "#"), CONCAT(STRBEFORE(?faceText, "#"), "#"), REPLACE(?faceText, "[^/]*$", "")) AS ?namespace)
+  BIND (IF(CONTAINS(STR(?condition), "#"), STRAFTER(STR(?condition), "#"), REPLACE(STR(?condition), "^.*/", "")) AS ?conditionName)
+  BIND (IF(CONTAINS(STR(?capability), "#"), STRAFTER(STR(?capability), "#"), REPLACE(STR(?capability), "^.*/", "")) AS ?capabilityName)
+  BIND (IRI(CONCAT(?namespace, "GraspMode_", ?conditionName, "_", ?capabilityName, "_",
+                   SUBSTR(MD5(STR(?capability)), 1, 8))) AS ?mode)
+} ;
+
+# 3. why an invalid mode is invalid: its noGrasp faces and its failed value checks
+INSERT { ?mode grasp:reason ?reason }
+WHERE {
+  #@restrict (?object ?gripper)
+  ?mode a grasp:GraspMode ;
+    grasp:forObject ?object ;
+    grasp:forGripper ?gripper ;
+    grasp:isValid false ;
+    grasp:usesCapability ?capability ;
+    grasp:usesCondition ?condition .
+  {
+    ?condition cad:contains ?face .
+    ?face cad:noGrasp true .
+    BIND (CONCAT("face ", STR(?face), " is noGrasp") AS ?reason)
+  }
+  UNION
+  {
+    ?capability grasp:needsValueChecking ?check .
+    ?check grasp:valueToCheckProperty ?propertyText ;
+      grasp:rangeMin ?min ;
+      grasp:rangeMax ?max .
+    BIND (IRI(STR(?propertyText)) AS ?property)
+    OPTIONAL { ?condition ?property ?value }
+    FILTER (!COALESCE(?value >= ?min && ?value <= ?max, false))
+    BIND (CONCAT("[", STR(?min), ", ", STR(?max), "]") AS ?range)
+    BIND (IF(BOUND(?value),
+             CONCAT(STR(?check), ": ", STR(?property), " = ", STR(?value), " is outside ", ?range),
+             CONCAT(STR(?check), ": ", STR(?property), " is missing (range ", ?range, ")")) AS ?reason)
+  }
+} ;
+
+# 4. the feasibility score of a valid mode (thesis 5.1.2.4): the mean over the capability's
+#    value checks that name grasp:RelativeDifferenceToMeanFeasibilityCheck of
+#    1 - |value - mean| / mean, mean = (min + max) / 2 (that method's rule string, inlined:
+#    an update cannot run a query text stored in the store)
+INSERT { ?mode grasp:feasibilityScore ?score }
+WHERE {
+  {
+    SELECT ?mode (AVG(?checkScore) AS ?score)
+    WHERE {
+      #@restrict (?object ?gripper)
+      ?mode a grasp:GraspMode ;
+        grasp:forObject ?object ;
+        grasp:forGripper ?gripper ;
+        grasp:isValid true ;
+        grasp:usesCapability ?capability ;
+        grasp:usesCondition ?condition .
+      ?capability grasp:needsValueChecking ?check .
+      ?check grasp:valueCheckFeasibilityScoreMethod ?method ;
+        grasp:valueToCheckProperty ?propertyText ;
+        grasp:rangeMin ?min ;
+        grasp:rangeMax ?max .
+      FILTER (STR(?method) = STR(grasp:RelativeDifferenceToMeanFeasibilityCheck))
+      BIND (IRI(STR(?propertyText)) AS ?property)
+      ?condition ?property ?value .
+      BIND ((?min + ?max) / 2 AS ?mean)
+      BIND (1 - ABS(?value - ?mean) / ?mean AS ?checkScore)
+    }
+    GROUP BY ?mode
+  }
+} ;
+
+# 5. the poses of the valid modes, from the plugin's plan of each mode (kbf:graspPlan, computed
+#    once per mode and evaluation, read with kbf:planValue): the mode's executability and reason;
+#    per pose (?k = its rank, from the digits ?d2 ?d1 ?d0: up to 999 poses a mode) its own
+#    triples; per pose and matrix ?m (0: the gripper pose, i: the placement of link i) the
+#    matrix; per pose and score term ?t the term. One UNION branch per kind of row, each with
+#    only the BINDs it needs.
+INSERT {
+  ?mode grasp:isExecutable ?executable ;
+    grasp:reason ?modeReason ;
+    grasp:hasGraspPose ?pose .
+  ?pose a grasp:GraspPose ;
+    grasp:poseRank ?k ;
+    grasp:poseScore ?poseScore ;
+    grasp:isCollisionFree ?collisionFree ;
+    grasp:jawOpening ?jawOpening ;
+    grasp:preGraspJawOpening ?preGraspJawOpening ;
+    grasp:approachDistance ?approachDistance ;
+    grasp:approachDirection ?approach ;
+    grasp:collidingLink ?collidingLink ;
+    grasp:reason ?poseReason ;
+    grasp:gripperPose ?gripperPose ;
+    grasp:linkPlacement ?placement ;
+    grasp:scoreTerm ?term .
+  ?approach a cad:Direction ; cad:x ?ax ; cad:y ?ay ; cad:z ?az .
+  ?term a grasp:ScoreTerm ; rdfs:label ?termLabel ; rdf:value ?termValue .
+  ?placement a grasp:LinkPlacement ; grasp:link ?link ; grasp:transformation ?matrix .
+  ?matrix a cad:TransformationMatrix ;
+    cad:a11 ?a11 ; cad:a12 ?a12 ; cad:a13 ?a13 ; cad:a14 ?a14 ;
+    cad:a21 ?a21 ; cad:a22 ?a22 ; cad:a23 ?a23 ; cad:a24 ?a24 ;
+    cad:a31 ?a31 ; cad:a32 ?a32 ; cad:a33 ?a33 ; cad:a34 ?a34 ;
+    cad:a41 0.0e0 ; cad:a42 0.0e0 ; cad:a43 0.0e0 ; cad:a44 1.0e0 .
+}
+WHERE {
+  {
+    #@restrict (?object ?gripper)
+    ?mode a grasp:GraspMode ;
+      grasp:forObject ?object ;
+      grasp:forGripper ?gripper ;
+      grasp:isValid true ;
+      grasp:usesCapability ?capability ;
+      grasp:usesCondition ?condition .
+    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0) AS ?plan)
+    BIND (kbf:planValue(?plan, "executable") AS ?executable)
+    BIND (kbf:planValue(?plan, "reason") AS ?modeReason)
+  }
+  UNION
+  {
+    #@restrict (?object ?gripper)
+    ?mode a grasp:GraspMode ;
+      grasp:forObject ?object ;
+      grasp:forGripper ?gripper ;
+      grasp:isValid true ;
+      grasp:usesCapability ?capability ;
+      grasp:usesCondition ?condition .
+    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0) AS ?plan)
+    BIND (COALESCE(kbf:planValue(?plan, "poseCount"), 0) AS ?poseCount)
+    VALUES ?d2 { 0 1 2 3 4 5 6 7 8 9 }
+    FILTER (?d2 * 100 < ?poseCount)
+    VALUES ?d1 { 0 1 2 3 4 5 6 7 8 9 }
+    FILTER (?d2 * 100 + ?d1 * 10 < ?poseCount)
+    VALUES ?d0 { 0 1 2 3 4 5 6 7 8 9 }
+    BIND (?d2 * 100 + ?d1 * 10 + ?d0 + 1 AS ?k)
+    FILTER (?k <= ?poseCount)
+    BIND (IRI(CONCAT(STR(?mode), "_", kbf:planValue(?plan, "id", ?k))) AS ?pose)
+    BIND (kbf:planValue(?plan, "score", ?k) AS ?poseScore)
+    BIND (kbf:planValue(?plan, "collisionFree", ?k) AS ?collisionFree)
+    BIND (kbf:planValue(?plan, "jawOpening", ?k) AS ?jawOpening)
+    BIND (kbf:planValue(?plan, "preGraspJawOpening", ?k) AS ?preGraspJawOpening)
+    BIND (kbf:planValue(?plan, "approachDistance", ?k) AS ?approachDistance)
+    BIND (kbf:planValue(?plan, "collidingLink", ?k) AS ?collidingLink)
+    BIND (kbf:planValue(?plan, "poseReason", ?k) AS ?poseReason)
+    BIND (IRI(CONCAT(STR(?pose), "_Approach")) AS ?approach)
+    BIND (kbf:planValue(?plan, "approachX", ?k) AS ?ax)
+    BIND (kbf:planValue(?plan, "approachY", ?k) AS ?ay)
+    BIND (kbf:planValue(?plan, "approachZ", ?k) AS ?az)
+  }
+  UNION
+  {
+    #@restrict (?object ?gripper)
+    ?mode a grasp:GraspMode ;
+      grasp:forObject ?object ;
+      grasp:forGripper ?gripper ;
+      grasp:isValid true ;
+      grasp:usesCapability ?capability ;
+      grasp:usesCondition ?condition .
+    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0) AS ?plan)
+    BIND (COALESCE(kbf:planValue(?plan, "poseCount"), 0) AS ?poseCount)
+    VALUES ?d2 { 0 1 2 3 4 5 6 7 8 9 }
+    FILTER (?d2 * 100 < ?poseCount)
+    VALUES ?d1 { 0 1 2 3 4 5 6 7 8 9 }
+    FILTER (?d2 * 100 + ?d1 * 10 < ?poseCount)
+    VALUES ?d0 { 0 1 2 3 4 5 6 7 8 9 }
+    BIND (?d2 * 100 + ?d1 * 10 + ?d0 + 1 AS ?k)
+    FILTER (?k <= ?poseCount)
+    BIND (IRI(CONCAT(STR(?mode), "_", kbf:planValue(?plan, "id", ?k))) AS ?pose)
+    VALUES ?m { 0 1 2 3 4 5 6 7 8 9 }
+    FILTER (?m <= kbf:planValue(?plan, "linkCount"))
+    BIND (IF(?m = 0, IRI(CONCAT(STR(?pose), "_GripperPose")), ?unbound) AS ?gripperPose)
+    BIND (IF(?m > 0, IRI(CONCAT(STR(?pose), "_Link", STR(?m))), ?unbound) AS ?placement)
+    BIND (IF(?m > 0, kbf:planValue(?plan, "link", ?m), ?unbound) AS ?link)
+    BIND (IF(?m = 0, ?gripperPose, IRI(CONCAT(STR(?placement), "_Transformation"))) AS ?matrix)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 1), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 1)) AS ?a11)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 2), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 2)) AS ?a12)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 3), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 3)) AS ?a13)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 4), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 4)) AS ?a14)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 5), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 5)) AS ?a21)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 6), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 6)) AS ?a22)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 7), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 7)) AS ?a23)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 8), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 8)) AS ?a24)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 9), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 9)) AS ?a31)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 10), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 10)) AS ?a32)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 11), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 11)) AS ?a33)
+    BIND (IF(?m = 0, kbf:planValue(?plan, "gripperPose", ?k, 12), kbf:planValue(?plan, "linkPlacement", ?k, ?m, 12)) AS ?a34)
+  }
+  UNION
+  {
+    #@restrict (?object ?gripper)
+    ?mode a grasp:GraspMode ;
+      grasp:forObject ?object ;
+      grasp:forGripper ?gripper ;
+      grasp:isValid true ;
+      grasp:usesCapability ?capability ;
+      grasp:usesCondition ?condition .
+    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0) AS ?plan)
+    BIND (COALESCE(kbf:planValue(?plan, "poseCount"), 0) AS ?poseCount)
+    VALUES ?d2 { 0 1 2 3 4 5 6 7 8 9 }
+    FILTER (?d2 * 100 < ?poseCount)
+    VALUES ?d1 { 0 1 2 3 4 5 6 7 8 9 }
+    FILTER (?d2 * 100 + ?d1 * 10 < ?poseCount)
+    VALUES ?d0 { 0 1 2 3 4 5 6 7 8 9 }
+    BIND (?d2 * 100 + ?d1 * 10 + ?d0 + 1 AS ?k)
+    FILTER (?k <= ?poseCount)
+    BIND (IRI(CONCAT(STR(?mode), "_", kbf:planValue(?plan, "id", ?k))) AS ?pose)
+    VALUES ?t { 1 2 3 4 5 6 7 8 9 }
+    BIND (kbf:planValue(?plan, "termLabel", ?k, ?t) AS ?termLabel)
+    FILTER (BOUND(?termLabel))
+    BIND (kbf:planValue(?plan, "termValue", ?k, ?t) AS ?termValue)
+    BIND (IRI(CONCAT(STR(?pose), "_Term_", ?termLabel)) AS ?term)
+  }
+} ;
+
+# 6. the ranks of the planned modes: 1 + the number of modes of the same object and gripper
+#    before them (executable first, then valid, then the higher feasibility score, then the
+#    higher score of the best collision-free pose, then the IRI)
+INSERT { ?mode grasp:modeRank ?rank }
+WHERE {
+  {
+    SELECT ?mode (COUNT(DISTINCT ?better) + 1 AS ?rank)
+    WHERE {
+      #@restrict (?object ?gripper)
+      ?mode a grasp:GraspMode ;
+        grasp:forObject ?object ;
+        grasp:forGripper ?gripper ;
+        grasp:isValid ?valid .
+      OPTIONAL { ?mode grasp:isExecutable ?executable }
+      OPTIONAL { ?mode grasp:feasibilityScore ?score }
+      OPTIONAL {
+        ?mode grasp:hasGraspPose ?firstPose .
+        ?firstPose grasp:poseRank 1 ; grasp:isCollisionFree true ; grasp:poseScore ?best .
+      }
+      BIND (IF(COALESCE(?executable, false), 1, 0) AS ?e)
+      BIND (IF(?valid, 1, 0) AS ?v)
+      BIND (COALESCE(?score, -1) AS ?s)
+      BIND (COALESCE(?best, -1) AS ?b)
+      OPTIONAL {
+        ?better a grasp:GraspMode ;
+          grasp:forObject ?object ;
+          grasp:forGripper ?gripper ;
+          grasp:isValid ?betterValid .
+        OPTIONAL { ?better grasp:isExecutable ?betterExecutable }
+        OPTIONAL { ?better grasp:feasibilityScore ?betterScore }
+        OPTIONAL {
+          ?better grasp:hasGraspPose ?betterFirstPose .
+          ?betterFirstPose grasp:poseRank 1 ; grasp:isCollisionFree true ; grasp:poseScore ?betterBest .
+        }
+        BIND (IF(COALESCE(?betterExecutable, false), 1, 0) AS ?be)
+        BIND (IF(?betterValid, 1, 0) AS ?bv)
+        BIND (COALESCE(?betterScore, -1) AS ?bs)
+        BIND (COALESCE(?betterBest, -1) AS ?bb)
+        FILTER (?be > ?e || (?be = ?e && (?bv > ?v || (?bv = ?v && (?bs > ?s || (?bs = ?s
+                && (?bb > ?b || (?bb = ?b && STR(?better) < STR(?mode)))))))))
+      }
+    }
+    GROUP BY ?mode
+  }
+}
