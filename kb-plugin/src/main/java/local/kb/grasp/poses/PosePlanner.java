@@ -316,10 +316,13 @@ public final class PosePlanner {
         if (region.isEmpty() || region.getArea() <= 0) {
             return points;
         }
+        // normalised (canonical ring order and start), so that the same face read in another triple
+        // order gives the same samples: pose IRIs are minted from the sample numbers
+        region = region.norm();
         var box = region.getEnvelopeInternal();
         // the circle's precision: a coarse one is as good a sample and far cheaper to find
-        MaximumInscribedCircle circle = new MaximumInscribedCircle(region,
-                Math.max(0.05, Math.max(box.getWidth(), box.getHeight()) / 400));
+        double tolerance = Math.max(0.05, Math.max(box.getWidth(), box.getHeight()) / 400);
+        MaximumInscribedCircle circle = new MaximumInscribedCircle(region, tolerance);
         double radius = circle.getRadiusLine().getLength();
         if (margin < 0) {
             margin = Math.min(MARGIN, radius / 2);
@@ -341,7 +344,7 @@ public final class PosePlanner {
                 double x = env.getMinX() + e + (env.getWidth() - 2 * e) * i / 2.0;
                 double y = env.getMinY() + e + (env.getHeight() - 2 * e) * j / 2.0;
                 if (located.locate(new Coordinate(x, y)) != org.locationtech.jts.geom.Location.EXTERIOR
-                        && Math.hypot(x - centre.x, y - centre.y) > 1e-3) {
+                        && Math.hypot(x - centre.x, y - centre.y) > Math.max(1, 4 * tolerance)) {
                     points.add(new double[] {x, y});
                 }
             }
