@@ -324,7 +324,8 @@ WHERE {
       BIND (IF(COALESCE(?executable, false), 1, 0) AS ?e)
       BIND (IF(?valid, 1, 0) AS ?v)
       BIND (COALESCE(?score, -1) AS ?s)
-      BIND (COALESCE(?best, -1) AS ?b)
+      # pose scores to 1e-6: engines round the planner's sums differently in the last digits
+      BIND (COALESCE(ROUND(?best * 1000000), -1) AS ?b)
       OPTIONAL {
         ?better a grasp:GraspMode ;
           grasp:forObject ?object ;
@@ -339,7 +340,7 @@ WHERE {
         BIND (IF(COALESCE(?betterExecutable, false), 1, 0) AS ?be)
         BIND (IF(?betterValid, 1, 0) AS ?bv)
         BIND (COALESCE(?betterScore, -1) AS ?bs)
-        BIND (COALESCE(?betterBest, -1) AS ?bb)
+        BIND (COALESCE(ROUND(?betterBest * 1000000), -1) AS ?bb)
         FILTER (?be > ?e || (?be = ?e && (?bv > ?v || (?bv = ?v && (?bs > ?s || (?bs = ?s
                 && (?bb > ?b || (?bb = ?b && STR(?better) < STR(?mode)))))))))
       }

@@ -93,6 +93,8 @@ final class GripperModel {
         if (links.isEmpty()) {
             throw new PlanningException("gripper " + iri + " has no link with a shape");
         }
+        // in IRI order: every engine lists the chain in its own order, the plan must not depend on it
+        links.sort(java.util.Comparator.comparing(Link::iri));
         return new GripperModel(iri, links, Vec.unit(axis), g);
     }
 

@@ -164,7 +164,9 @@ public final class PosePlanner {
             }
             int total = candidates.size();
             if (!free.isEmpty()) {
-                free.sort(Comparator.comparingDouble((ModePlan.Pose p) -> -p.score()).thenComparing(ModePlan.Pose::id));
+                // scores equal to 1e-9 tie (rounding differs with the order an engine hands over the
+                // triangles), then the sample id decides: ranks are the same on every engine
+                free.sort(Comparator.comparingLong((ModePlan.Pose p) -> -Math.round(p.score() * 1e9)).thenComparing(ModePlan.Pose::id));
                 return new ModePlan(true, "", linkIris(), free, total);
             }
             StringBuilder why = new StringBuilder("no collision-free pose among ").append(total).append(" candidates");

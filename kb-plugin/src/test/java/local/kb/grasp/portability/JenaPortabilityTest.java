@@ -83,6 +83,63 @@ class JenaPortabilityTest {
         }
     }
 
+    /**
+     * plan.ru on both engines (RDF4J without inference, as the product's store runs), then the
+     * robot program's grasps.rq and the GUI's modes.rq: the same modes, ranks, reasons and poses.
+     * Numbers compared to 1e-4 (the engines hand the planner the triangles in different orders).
+     */
+    @Test
+    void planningAgreesBetweenRdf4jAndJena() throws Exception {
+        SailRepository rdf4j = new SailRepository(new MemoryStore());
+        rdf4j.init();
+        Dataset jena = DatasetFactory.createTxnMem();
+        GraspFunctionsForJena.register();
+        List<String> pairs = List.of("(<" + GRASP + "CubeBlock> <" + GRIPPERS.get(0) + ">)",
+                "(<" + GRASP + "BearingRing> <" + GRIPPERS.get(0) + ">)", "(<" + GRASP + "CubeBlock> <" + GRIPPERS.get(1) + ">)");
+        try (RepositoryConnection connection = rdf4j.getConnection()) {
+            for (Path file : ontologyFiles()) {
+                connection.add(file.toFile(), RDFFormat.TURTLE);
+                RDFDataMgr.read(jena, file.toUri().toString());
+            }
+            for (String update : files.annotationUpdates()) {
+                connection.prepareUpdate(files.read(update)).execute();
+                UpdateAction.parseExecute(files.read(update), jena);
+            }
+            for (String pair : pairs) {
+                String plan = SparqlFiles.restrictRows(files.read("planning/plan.ru"), "(?object ?gripper)", List.of(pair));
+                connection.prepareUpdate(plan).execute();
+                UpdateAction.parseExecute(plan, jena);
+            }
+            for (String pair : pairs) {
+                for (String file : List.of("planning/grasps.rq", "planning/modes.rq")) {
+                    String query = SparqlFiles.appendValues(files.read(file), "(?object ?gripper)", List.of(pair));
+                    Set<String> fromRdf4j = rounded(rows(connection, query)), fromJena = rounded(rows(jena, query));
+                    assertFalse(fromRdf4j.isEmpty(), file + " " + pair);
+                    assertEquals(fromRdf4j, fromJena, file + " for " + pair);
+                }
+            }
+        } finally {
+            rdf4j.shutDown();
+        }
+    }
+
+    /** Numbers (6 significant digits in ResultRows) to 4 decimals, so that rounding noise near 0 compares equal. */
+    private static Set<String> rounded(Set<String> rows) {
+        Set<String> out = new TreeSet<>();
+        java.util.regex.Pattern number = java.util.regex.Pattern.compile("=(-?[0-9.]+(e[-+]?[0-9]+)?) ");
+        for (String row : rows) {
+            java.util.regex.Matcher m = number.matcher(row);
+            StringBuilder b = new StringBuilder();
+            while (m.find()) {
+                String r = String.format(java.util.Locale.ROOT, "%.4f", Double.parseDouble(m.group(1)));
+                m.appendReplacement(b, "=" + (r.equals("-0.0000") ? "0.0000" : r) + " ");
+            }
+            m.appendTail(b);
+            out.add(b.toString());
+        }
+        return out;
+    }
+
     private List<Path> ontologyFiles() throws Exception {
         try (var walk = java.nio.file.Files.walk(files.root().resolveSibling("ontologies"))) {
             return walk.filter(p -> p.toString().endsWith(".ttl")).sorted().toList();
