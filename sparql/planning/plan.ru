@@ -304,11 +304,13 @@ WHERE {
 
 # 6. the ranks of the planned modes: 1 + the number of modes of the same object and gripper
 #    before them (executable first, then valid, then the higher feasibility score, then the
-#    higher score of the best collision-free pose, then the IRI)
+#    higher score of the best collision-free pose, then the IRI). Every pair of modes is one
+#    row, the mode itself included (it is never before itself); ?before is the other mode when
+#    it comes first.
 INSERT { ?mode grasp:modeRank ?rank }
 WHERE {
   {
-    SELECT ?mode (COUNT(DISTINCT ?better) + 1 AS ?rank)
+    SELECT ?mode (COUNT(DISTINCT ?before) + 1 AS ?rank)
     WHERE {
       #@restrict (?object ?gripper)
       ?mode a grasp:GraspMode ;
@@ -321,29 +323,27 @@ WHERE {
         ?mode grasp:hasGraspPose ?firstPose .
         ?firstPose grasp:poseRank 1 ; grasp:isCollisionFree true ; grasp:poseScore ?best .
       }
+      ?other a grasp:GraspMode ;
+        grasp:forObject ?object ;
+        grasp:forGripper ?gripper ;
+        grasp:isValid ?otherValid .
+      OPTIONAL { ?other grasp:isExecutable ?otherExecutable }
+      OPTIONAL { ?other grasp:feasibilityScore ?otherScore }
+      OPTIONAL {
+        ?other grasp:hasGraspPose ?otherFirstPose .
+        ?otherFirstPose grasp:poseRank 1 ; grasp:isCollisionFree true ; grasp:poseScore ?otherBest .
+      }
       BIND (IF(COALESCE(?executable, false), 1, 0) AS ?e)
       BIND (IF(?valid, 1, 0) AS ?v)
       BIND (COALESCE(?score, -1) AS ?s)
       # pose scores to 1e-6: engines round the planner's sums differently in the last digits
       BIND (COALESCE(ROUND(?best * 1000000), -1) AS ?b)
-      OPTIONAL {
-        ?better a grasp:GraspMode ;
-          grasp:forObject ?object ;
-          grasp:forGripper ?gripper ;
-          grasp:isValid ?betterValid .
-        OPTIONAL { ?better grasp:isExecutable ?betterExecutable }
-        OPTIONAL { ?better grasp:feasibilityScore ?betterScore }
-        OPTIONAL {
-          ?better grasp:hasGraspPose ?betterFirstPose .
-          ?betterFirstPose grasp:poseRank 1 ; grasp:isCollisionFree true ; grasp:poseScore ?betterBest .
-        }
-        BIND (IF(COALESCE(?betterExecutable, false), 1, 0) AS ?be)
-        BIND (IF(?betterValid, 1, 0) AS ?bv)
-        BIND (COALESCE(?betterScore, -1) AS ?bs)
-        BIND (COALESCE(ROUND(?betterBest * 1000000), -1) AS ?bb)
-        FILTER (?be > ?e || (?be = ?e && (?bv > ?v || (?bv = ?v && (?bs > ?s || (?bs = ?s
-                && (?bb > ?b || (?bb = ?b && STR(?better) < STR(?mode)))))))))
-      }
+      BIND (IF(COALESCE(?otherExecutable, false), 1, 0) AS ?oe)
+      BIND (IF(?otherValid, 1, 0) AS ?ov)
+      BIND (COALESCE(?otherScore, -1) AS ?os)
+      BIND (COALESCE(ROUND(?otherBest * 1000000), -1) AS ?ob)
+      BIND (IF(?oe > ?e || (?oe = ?e && (?ov > ?v || (?ov = ?v && (?os > ?s || (?os = ?s
+               && (?ob > ?b || (?ob = ?b && STR(?other) < STR(?mode)))))))), ?other, ?unbound) AS ?before)
     }
     GROUP BY ?mode
   }

@@ -113,7 +113,7 @@ class JenaPortabilityTest {
             for (String pair : pairs) {
                 for (String file : List.of("planning/grasps.rq", "planning/modes.rq")) {
                     String query = SparqlFiles.appendValues(files.read(file), "(?object ?gripper)", List.of(pair));
-                    Set<String> fromRdf4j = rounded(rows(connection, query)), fromJena = rounded(rows(jena, query));
+                    Set<String> fromRdf4j = ResultRows.rounded(rows(connection, query)), fromJena = ResultRows.rounded(rows(jena, query));
                     assertFalse(fromRdf4j.isEmpty(), file + " " + pair);
                     assertEquals(fromRdf4j, fromJena, file + " for " + pair);
                 }
@@ -121,23 +121,6 @@ class JenaPortabilityTest {
         } finally {
             rdf4j.shutDown();
         }
-    }
-
-    /** Numbers (6 significant digits in ResultRows) to 4 decimals, so that rounding noise near 0 compares equal. */
-    private static Set<String> rounded(Set<String> rows) {
-        Set<String> out = new TreeSet<>();
-        java.util.regex.Pattern number = java.util.regex.Pattern.compile("=(-?[0-9.]+(e[-+]?[0-9]+)?) ");
-        for (String row : rows) {
-            java.util.regex.Matcher m = number.matcher(row);
-            StringBuilder b = new StringBuilder();
-            while (m.find()) {
-                String r = String.format(java.util.Locale.ROOT, "%.4f", Double.parseDouble(m.group(1)));
-                m.appendReplacement(b, "=" + (r.equals("-0.0000") ? "0.0000" : r) + " ");
-            }
-            m.appendTail(b);
-            out.add(b.toString());
-        }
-        return out;
     }
 
     private List<Path> ontologyFiles() throws Exception {

@@ -38,4 +38,24 @@ final class ResultRows {
         }
         return label;
     }
+
+    /**
+     * Numbers of rows made by {@link #of} to 4 decimals, so that rounding noise near 0 (a matrix
+     * entry of 1e-17 on one engine, -2e-16 on another) compares equal.
+     */
+    static Set<String> rounded(Set<String> rows) {
+        Set<String> out = new TreeSet<>();
+        java.util.regex.Pattern number = java.util.regex.Pattern.compile("=(-?[0-9.]+(e[-+]?[0-9]+)?) ");
+        for (String row : rows) {
+            java.util.regex.Matcher m = number.matcher(row);
+            StringBuilder b = new StringBuilder();
+            while (m.find()) {
+                String r = String.format(Locale.ROOT, "%.4f", Double.parseDouble(m.group(1)));
+                m.appendReplacement(b, "=" + (r.equals("-0.0000") ? "0.0000" : r) + " ");
+            }
+            m.appendTail(b);
+            out.add(b.toString());
+        }
+        return out;
+    }
 }

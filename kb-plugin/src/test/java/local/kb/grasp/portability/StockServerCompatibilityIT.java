@@ -35,7 +35,7 @@ class StockServerCompatibilityIT {
     Path tmp;
 
     @Test
-    void annotationAndMatchingGiveTheSameResultsOnAStockRdf4jServer() throws Exception {
+    void annotationMatchingAndPlanningGiveTheSameResultsOnAStockRdf4jServer() throws Exception {
         Path pluginJar = Path.of(System.getProperty("plugin.jar", "target/kb-plugin-functions.jar"));
         assertTrue(Files.isRegularFile(pluginJar), "build the plugin jar first (mvn package): " + pluginJar);
         Path ontologies = files.root().resolveSibling("ontologies");
@@ -71,6 +71,19 @@ class StockServerCompatibilityIT {
                     assertEquals(ResultRows.of(QueryResults.asList(local.prepareTupleQuery(matches).evaluate())), rows,
                             "matches.rq for " + part + " x " + gripper);
                 }
+            }
+
+            // the pose planner inside the stock server: plan.ru, then the robot program's query
+            for (String gripper : List.of("SchunkWSG50-110Gearbox", "VacuumGripperSC30")) {
+                String pair = "(<" + GRASP + "CubeBlock> <" + SMEROBOTICS + gripper + ">)";
+                String plan = SparqlFiles.restrictRows(files.read("planning/plan.ru"), "(?object ?gripper)", List.of(pair));
+                stock.update(plan);
+                local.prepareUpdate(plan).execute();
+                String grasps = SparqlFiles.appendValues(files.read("planning/grasps.rq"), "(?object ?gripper)", List.of(pair));
+                Set<String> rows = ResultRows.rounded(ResultRows.of(stock.select(grasps)));
+                assertFalse(rows.isEmpty(), "grasps of the cube with " + gripper);
+                assertEquals(ResultRows.rounded(ResultRows.of(QueryResults.asList(local.prepareTupleQuery(grasps).evaluate()))), rows,
+                        "grasps.rq for the cube with " + gripper);
             }
         }
     }

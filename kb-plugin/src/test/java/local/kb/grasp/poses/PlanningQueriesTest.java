@@ -157,8 +157,8 @@ class PlanningQueriesTest {
                     int c = Double.compare(b[1], a[1]);
                     if (c == 0) c = Double.compare(b[2], a[2]);
                     if (c == 0) c = Double.compare(b[3], a[3]);
-                    if (c == 0) c = Double.compare(b[4], a[4]);
-                    assertTrue(c <= 0, "rank " + (i + 1) + " is not better than rank " + i);
+                    if (c == 0) c = Long.compare(Math.round(b[4] * 1e6), Math.round(a[4] * 1e6)); // pose scores to 1e-6
+                    assertTrue(c <= 0, "rank " + (i + 1) + " is better than rank " + i + ": " + java.util.Arrays.toString(b) + " vs " + java.util.Arrays.toString(a));
                 }
             }
         }
