@@ -302,11 +302,11 @@ WHERE {
   }
 } ;
 
-# 6. the ranks of the planned modes: 1 + the number of modes of the same object and gripper
-#    before them (executable first, then valid, then the higher feasibility score, then the
-#    higher score of the best collision-free pose, then the IRI). Every pair of modes is one
-#    row, the mode itself included (it is never before itself); ?before is the other mode when
-#    it comes first.
+# 6. the ranks of the valid modes: 1 + the number of valid modes of the same object and
+#    gripper before them (executable first, then the higher feasibility score, then the higher
+#    score of the best collision-free pose, then the IRI). Every pair of valid modes is one row,
+#    the mode itself included (it is never before itself); ?before is the other mode when it
+#    comes first. (Pairs of valid modes only: a faceted part has thousands of invalid ones.)
 INSERT { ?mode grasp:modeRank ?rank }
 WHERE {
   {
@@ -316,7 +316,7 @@ WHERE {
       ?mode a grasp:GraspMode ;
         grasp:forObject ?object ;
         grasp:forGripper ?gripper ;
-        grasp:isValid ?valid .
+        grasp:isValid true .
       OPTIONAL { ?mode grasp:isExecutable ?executable }
       OPTIONAL { ?mode grasp:feasibilityScore ?score }
       OPTIONAL {
@@ -326,7 +326,7 @@ WHERE {
       ?other a grasp:GraspMode ;
         grasp:forObject ?object ;
         grasp:forGripper ?gripper ;
-        grasp:isValid ?otherValid .
+        grasp:isValid true .
       OPTIONAL { ?other grasp:isExecutable ?otherExecutable }
       OPTIONAL { ?other grasp:feasibilityScore ?otherScore }
       OPTIONAL {
@@ -334,16 +334,36 @@ WHERE {
         ?otherFirstPose grasp:poseRank 1 ; grasp:isCollisionFree true ; grasp:poseScore ?otherBest .
       }
       BIND (IF(COALESCE(?executable, false), 1, 0) AS ?e)
-      BIND (IF(?valid, 1, 0) AS ?v)
       BIND (COALESCE(?score, -1) AS ?s)
       # pose scores to 1e-6: engines round the planner's sums differently in the last digits
       BIND (COALESCE(ROUND(?best * 1000000), -1) AS ?b)
       BIND (IF(COALESCE(?otherExecutable, false), 1, 0) AS ?oe)
-      BIND (IF(?otherValid, 1, 0) AS ?ov)
       BIND (COALESCE(?otherScore, -1) AS ?os)
       BIND (COALESCE(ROUND(?otherBest * 1000000), -1) AS ?ob)
-      BIND (IF(?oe > ?e || (?oe = ?e && (?ov > ?v || (?ov = ?v && (?os > ?s || (?os = ?s
-               && (?ob > ?b || (?ob = ?b && STR(?other) < STR(?mode)))))))), ?other, ?unbound) AS ?before)
+      BIND (IF(?oe > ?e || (?oe = ?e && (?os > ?s || (?os = ?s
+               && (?ob > ?b || (?ob = ?b && STR(?other) < STR(?mode)))))), ?other, ?unbound) AS ?before)
+    }
+    GROUP BY ?mode
+  }
+} ;
+
+# 7. the invalid modes share the rank after the last valid one
+INSERT { ?mode grasp:modeRank ?rank }
+WHERE {
+  {
+    SELECT ?mode (COUNT(DISTINCT ?valid) + 1 AS ?rank)
+    WHERE {
+      #@restrict (?object ?gripper)
+      ?mode a grasp:GraspMode ;
+        grasp:forObject ?object ;
+        grasp:forGripper ?gripper ;
+        grasp:isValid false .
+      OPTIONAL {
+        ?valid a grasp:GraspMode ;
+          grasp:forObject ?object ;
+          grasp:forGripper ?gripper ;
+          grasp:isValid true .
+      }
     }
     GROUP BY ?mode
   }

@@ -32,6 +32,17 @@ public final class Brep {
     private final Map<String, Vertex> vertices = new HashMap<>();
     private final Map<String, Edge> edges = new HashMap<>();
     private final List<Face> faces = new ArrayList<>();
+    /** Segments per full turn of this solid's circles and arcs (finer for benchmark parts). */
+    private final int segmentsPerTurn;
+
+    public Brep() {
+        this(SEGMENTS_PER_TURN);
+    }
+
+    public Brep(int segmentsPerTurn) {
+        if (segmentsPerTurn < 3) throw new IllegalArgumentException("a circle needs at least 3 segments");
+        this.segmentsPerTurn = segmentsPerTurn;
+    }
 
     // ------------------------------------------------------------------ model
 
@@ -144,7 +155,7 @@ public final class Brep {
         Vec3 y = z.cross(x);
         double sweep = a1 - a0;
         boolean closed = Math.abs(sweep - 2 * Math.PI) < 1e-12;
-        int n = Math.max(1, (int) Math.round(SEGMENTS_PER_TURN * sweep / (2 * Math.PI)));
+        int n = Math.max(1, (int) Math.round(segmentsPerTurn * sweep / (2 * Math.PI)));
         List<Vec3> pts = new ArrayList<>(n + 1);
         for (int i = 0; i <= n; i++) {
             double t = a0 + sweep * i / n;

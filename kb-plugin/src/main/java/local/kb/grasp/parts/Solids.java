@@ -48,7 +48,11 @@ public final class Solids {
      * 3 annulus z0, 4 annulus z1.
      */
     public static Brep ring(double rOuter, double rInner, double z0, double z1, Set<Integer> reversed) {
-        Brep b = new Brep();
+        return ring(new Brep(), rOuter, rInner, z0, z1, reversed);
+    }
+
+    /** {@link #ring} into {@code b} (e.g. a Brep with finer circles). */
+    public static Brep ring(Brep b, double rOuter, double rInner, double z0, double z1, Set<Integer> reversed) {
         Brep.Edge o0 = circleZ(b, 0, 0, rOuter, z0), o1 = circleZ(b, 0, 0, rOuter, z1);
         Brep.Edge i0 = circleZ(b, 0, 0, rInner, z0), i1 = circleZ(b, 0, 0, rInner, z1);
         lateral(b, 0, 0, rOuter, z0, z1, o0, o1, true);

@@ -93,6 +93,19 @@ final class Collisions {
                 return "table";
             }
         }
+        // the whole (swept) link's box first: most links of most candidates are nowhere near the part
+        double[] box = {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY,
+            Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY, Double.NEGATIVE_INFINITY};
+        for (int i = 0; i < t.length; i += 3) {
+            for (int k = 0; k < 3; k++) {
+                double c = t[i + k], e = sweep == null ? c : c + sweep[k];
+                box[k] = Math.min(box[k], Math.min(c, e));
+                box[k + 3] = Math.max(box[k + 3], Math.max(c, e));
+            }
+        }
+        if (!part.mesh.touchesBox(box)) {
+            return null;
+        }
         for (int i = 0; i < t.length; i += 9) {
             if (sweep == null ? part.mesh.overlapsTriangle(t, i) : part.mesh.sweptTriangleOverlaps(t, i, sweep)) {
                 return "part";

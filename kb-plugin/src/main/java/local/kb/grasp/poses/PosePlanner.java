@@ -44,8 +44,8 @@ public final class PosePlanner {
     static final int ANGLE_STEPS = 16;
     /** How far (mm) each finger stands off its contact before closing: the pre-grasp opening. */
     static final double RELEASE = 10;
-    /** Clearances beyond this (mm) count as free. */
-    static final double CLEARANCE_CAP = 20;
+    /** Clearances (mm) are measured up to this; from half of it on the approach counts as free. */
+    static final double CLEARANCE_CAP = 10;
 
     /** Planner settings: the preferred approach direction (object frame) and the approach distance. */
     public record Settings(double[] idealApproach, double approachDistance) {
@@ -213,16 +213,21 @@ public final class PosePlanner {
                     c.pose(), placements, terms, colliding, why);
         }
 
-        /** Closest approach (mm, capped) of the links' corners to the part along the approach path. */
+        /**
+         * How close (mm, capped at {@link #CLEARANCE_CAP}) the gripper's corners come to the part at
+         * the end of the approach, where it is nearest: at the grasp position, jaw at the pre-grasp
+         * opening.
+         */
         private double clearance(Candidate c) {
             double best = CLEARANCE_CAP;
-            for (double f : new double[] {1, 0.5, 0}) {
-                Rigid at = c.pose().translated(Vec.scale(c.approach(), -f * settings.approachDistance()));
-                for (GripperModel.Link l : gripper.links) {
-                    double[] v = at.then(l.at(c.qPre())).points(l.mesh().triangles());
-                    for (int i = 0; i < v.length; i += 9) { // first corner of each triangle suffices
-                        best = Math.min(best, part.mesh.distance(Vec.at(v, i), best));
-                    }
+            for (GripperModel.Link l : gripper.links) {
+                double[] v = c.pose().then(l.at(c.qPre())).points(l.mesh().corners());
+                double[] p = new double[3];
+                for (int i = 0; i < v.length; i += 3) {
+                    p[0] = v[i];
+                    p[1] = v[i + 1];
+                    p[2] = v[i + 2];
+                    best = Math.min(best, part.mesh.distance(p, best));
                 }
             }
             return best;
@@ -617,7 +622,7 @@ public final class PosePlanner {
                     return false;
                 }
                 double[] contact = Vec.addScaled(centre, Vec.unit(best), r);
-                if (distanceToFace(contact, face) > tolerance) {
+                if (distanceToFace(contact, face, 2 * tolerance) > tolerance) {
                     return false;
                 }
             }
@@ -673,13 +678,11 @@ public final class PosePlanner {
         return Math.hypot(p[0] + s * dx, p[1] + s * dy);
     }
 
-    static double distanceToFace(double[] point, FaceGeometry face) {
-        double[] t = face.triangleArray();
-        double best = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < t.length; i += 9) {
-            best = Math.min(best, TriangleMesh.pointTriangleDistance(point, t, i));
-        }
-        return best;
+    /** Meshes of the condition faces (a bore of a fine part has tens of thousands of triangles). */
+    private final Map<FaceGeometry, TriangleMesh> faceMeshes = new java.util.concurrent.ConcurrentHashMap<>();
+
+    private double distanceToFace(double[] point, FaceGeometry face, double cap) {
+        return faceMeshes.computeIfAbsent(face, f -> new TriangleMesh(f.triangleArray())).distance(point, cap);
     }
 
     // ------------------------------------------------------------------ vacuum suction

@@ -48,6 +48,28 @@ public final class TriangleMesh {
         return t;
     }
 
+    private volatile double[] corners;
+
+    /** The distinct corners of the triangles, flattened (x y z …). */
+    double[] corners() {
+        double[] c = corners;
+        if (c == null) {
+            java.util.LinkedHashSet<java.util.List<Double>> seen = new java.util.LinkedHashSet<>();
+            for (int i = 0; i < t.length; i += 3) {
+                seen.add(java.util.List.of(t[i], t[i + 1], t[i + 2]));
+            }
+            c = new double[seen.size() * 3];
+            int k = 0;
+            for (java.util.List<Double> p : seen) {
+                c[k++] = p.get(0);
+                c[k++] = p.get(1);
+                c[k++] = p.get(2);
+            }
+            corners = c;
+        }
+        return c;
+    }
+
     public int triangleCount() {
         return count;
     }
@@ -295,36 +317,59 @@ public final class TriangleMesh {
         return Math.sqrt(s);
     }
 
-    /** Distance from a point to a triangle (closest point by Voronoi regions, Ericson 5.1.5). */
+    /** Distance from a point to a triangle (closest point by Voronoi regions, Ericson 5.1.5), without allocation. */
     static double pointTriangleDistance(double[] p, double[] t, int i) {
-        double[] a = Vec.at(t, i), b = Vec.at(t, i + 3), c = Vec.at(t, i + 6);
-        double[] ab = Vec.sub(b, a), ac = Vec.sub(c, a), ap = Vec.sub(p, a);
-        double d1 = Vec.dot(ab, ap), d2 = Vec.dot(ac, ap);
-        double[] closest;
+        double ax = t[i], ay = t[i + 1], az = t[i + 2];
+        double abx = t[i + 3] - ax, aby = t[i + 4] - ay, abz = t[i + 5] - az;
+        double acx = t[i + 6] - ax, acy = t[i + 7] - ay, acz = t[i + 8] - az;
+        double apx = p[0] - ax, apy = p[1] - ay, apz = p[2] - az;
+        double d1 = abx * apx + aby * apy + abz * apz, d2 = acx * apx + acy * apy + acz * apz;
+        double cx, cy, cz;
         if (d1 <= 0 && d2 <= 0) {
-            closest = a;
-        } else {
-            double[] bp = Vec.sub(p, b);
-            double d3 = Vec.dot(ab, bp), d4 = Vec.dot(ac, bp);
-            double[] cp = Vec.sub(p, c);
-            double d5 = Vec.dot(ab, cp), d6 = Vec.dot(ac, cp);
-            double vc = d1 * d4 - d3 * d2, vb = d5 * d2 - d1 * d6, va = d3 * d6 - d5 * d4;
-            if (d3 >= 0 && d4 <= d3) {
-                closest = b;
-            } else if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-                closest = Vec.addScaled(a, ab, d1 / (d1 - d3));
-            } else if (d6 >= 0 && d5 <= d6) {
-                closest = c;
-            } else if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-                closest = Vec.addScaled(a, ac, d2 / (d2 - d6));
-            } else if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-                closest = Vec.addScaled(b, Vec.sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6)));
-            } else {
-                double denom = 1 / (va + vb + vc);
-                closest = Vec.add(a, Vec.add(Vec.scale(ab, vb * denom), Vec.scale(ac, vc * denom)));
-            }
+            return dist(p, ax, ay, az);
         }
-        return Vec.norm(Vec.sub(p, closest));
+        double bpx = p[0] - t[i + 3], bpy = p[1] - t[i + 4], bpz = p[2] - t[i + 5];
+        double d3 = abx * bpx + aby * bpy + abz * bpz, d4 = acx * bpx + acy * bpy + acz * bpz;
+        if (d3 >= 0 && d4 <= d3) {
+            return dist(p, t[i + 3], t[i + 4], t[i + 5]);
+        }
+        double vc = d1 * d4 - d3 * d2;
+        if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+            double v = d1 / (d1 - d3);
+            return dist(p, ax + v * abx, ay + v * aby, az + v * abz);
+        }
+        double cpx = p[0] - t[i + 6], cpy = p[1] - t[i + 7], cpz = p[2] - t[i + 8];
+        double d5 = abx * cpx + aby * cpy + abz * cpz, d6 = acx * cpx + acy * cpy + acz * cpz;
+        if (d6 >= 0 && d5 <= d6) {
+            return dist(p, t[i + 6], t[i + 7], t[i + 8]);
+        }
+        double vb = d5 * d2 - d1 * d6;
+        if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+            double w = d2 / (d2 - d6);
+            return dist(p, ax + w * acx, ay + w * acy, az + w * acz);
+        }
+        double va = d3 * d6 - d5 * d4;
+        if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+            double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+            double bx = t[i + 3], by = t[i + 4], bz = t[i + 5];
+            return dist(p, bx + w * (t[i + 6] - bx), by + w * (t[i + 7] - by), bz + w * (t[i + 8] - bz));
+        }
+        double denom = 1 / (va + vb + vc);
+        double v = vb * denom, w = vc * denom;
+        cx = ax + abx * v + acx * w;
+        cy = ay + aby * v + acy * w;
+        cz = az + abz * v + acz * w;
+        return dist(p, cx, cy, cz);
+    }
+
+    private static double dist(double[] p, double x, double y, double z) {
+        double dx = p[0] - x, dy = p[1] - y, dz = p[2] - z;
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    /** Whether any triangle's box of this mesh meets the box {min x y z, max x y z}: a cheap first look. */
+    boolean touchesBox(double[] q) {
+        return anyInBox(q, tri -> true);
     }
 
     /**

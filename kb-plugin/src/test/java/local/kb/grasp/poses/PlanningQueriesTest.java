@@ -140,7 +140,7 @@ class PlanningQueriesTest {
     }
 
     @Test
-    void modesAreRankedExecutableFirstThenByFeasibilityThenByTheBestPose() {
+    void modesAreRankedExecutableFirstThenByFeasibilityThenByTheBestPoseInvalidOnesLast() {
         for (String gripper : List.of(PlanningStore.SCHUNK, PlanningStore.VACUUM)) {
             List<double[]> keys = new ArrayList<>(); // rank, executable, valid, score, best
             for (List<BindingSet> m : modes(TestParts.RIB_IN_POCKET, gripper).values()) {
@@ -150,8 +150,10 @@ class PlanningQueriesTest {
                     b.getValue("bestPoseScore") == null ? -1 : d(b, "bestPoseScore")});
             }
             keys.sort((x, y) -> Double.compare(x[0], y[0]));
+            long valid = keys.stream().filter(k -> k[2] == 1).count();
             for (int i = 0; i < keys.size(); i++) {
-                assertEquals(i + 1, (int) keys.get(i)[0], "ranks 1…n without gaps");
+                // valid modes 1…v, the invalid ones share v + 1
+                assertEquals(keys.get(i)[2] == 1 ? i + 1 : valid + 1, (int) keys.get(i)[0], "ranks");
                 if (i > 0) {
                     double[] a = keys.get(i - 1), b = keys.get(i);
                     int c = Double.compare(b[1], a[1]);

@@ -1,0 +1,134 @@
+package local.kb.grasp.bench;
+
+import java.io.StringReader;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+import java.util.stream.Stream;
+
+import org.eclipse.rdf4j.model.Literal;
+import org.eclipse.rdf4j.query.BindingSet;
+import org.eclipse.rdf4j.query.QueryResults;
+import org.eclipse.rdf4j.repository.RepositoryConnection;
+import org.eclipse.rdf4j.repository.sail.SailRepository;
+import org.eclipse.rdf4j.rio.RDFFormat;
+import org.eclipse.rdf4j.sail.memory.MemoryStore;
+
+import local.kb.grasp.annotation.Annotator;
+import local.kb.grasp.parts.Brep;
+import local.kb.grasp.parts.OntoBrepWriter;
+import local.kb.grasp.parts.Solids;
+import local.kb.grasp.planning.GraspPlanner;
+import local.kb.grasp.sparql.SparqlFiles;
+
+/**
+ * The pose planner's targets (issue 9, docs/benchmarks.md): all poses of all valid modes of
+ * every demo part with the Schunk gripper planned, collision-checked and stored by
+ * {@code planning/plan.ru} (≤ 1 s per part), and a 100,000-triangle part (≤ 5 s), on an RDF4J
+ * store without inference (what the product's store becomes). Each figure comes with a
+ * baseline measured on the same store in the same run: the matching query of the same pair
+ * (demo parts) and reading the part's triangles through brep/triangles.rq (the big part).
+ * Prints; asserts nothing about time. Run: {@code npm run bench}.
+ */
+public final class PoseBenchmark {
+    private static final String GRASP = "http://kb.local/rest/kb/bd-thesis-dev.owl#";
+    private static final String SCHUNK = "http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox";
+    private static final List<String> PARTS = List.of("CubeBlock", "CylinderBasic", "GraspDevObj", "BearingRing",
+            "SlottedBlock", "FlangedShaft");
+    /** A bearing ring (r 30/20, 15 high) with 12,500 segments per circle: 100,000 triangles. */
+    private static final int FINE_SEGMENTS = 12_500;
+
+    private final SparqlFiles files = SparqlFiles.ofProject();
+
+    public static void main(String[] args) throws Exception {
+        new PoseBenchmark().run();
+    }
+
+    private void run() throws Exception {
+        SailRepository repository = new SailRepository(new MemoryStore());
+        repository.init();
+        try (RepositoryConnection c = repository.getConnection()) {
+            try (Stream<Path> walk = Files.walk(files.root().resolveSibling("ontologies"))) {
+                for (Path f : walk.filter(p -> p.toString().endsWith(".ttl")).sorted().toList()) {
+                    c.add(f.toFile(), RDFFormat.TURTLE);
+                }
+            }
+            new Annotator(c, files).annotateAll();
+            GraspPlanner planner = new GraspPlanner(c, files);
+            for (int i = 0; i < 3; i++) { // compile the planner's paths first, as a running server has
+                for (String part : PARTS) {
+                    planner.planPoses(GRASP + part, SCHUNK);
+                }
+            }
+            System.out.println("pose planning, Schunk WSG 50-110, MemoryStore without inference (median of 5 after a warm-up):");
+            double worst = 0;
+            for (String part : PARTS) {
+                String object = GRASP + part;
+                double plan = median(5, () -> planner.planPoses(object, SCHUNK));
+                String matches = SparqlFiles.appendValues(files.read("planning/matches.rq"), "(?object ?gripper)",
+                        List.of("(<" + object + "> <" + SCHUNK + ">)"));
+                double match = median(5, () -> QueryResults.asList(c.prepareTupleQuery(matches).evaluate()));
+                worst = Math.max(worst, plan);
+                System.out.println(String.format(Locale.ROOT, "  %-13s plan.ru %6.0f ms  (%s)  matches.rq %4.0f ms  ratio %4.1f",
+                        part, plan * 1000, counts(c, object), match * 1000, plan / match));
+            }
+            System.out.println(String.format(Locale.ROOT, "  slowest part %.0f ms (target <= 1000 ms)", worst * 1000));
+
+            long t0 = System.nanoTime();
+            Brep ring = Solids.ring(new Brep(FINE_SEGMENTS), 30, 20, 0, 15, Set.of(4));
+            int triangles = ring.faces().stream().mapToInt(f -> f.triangles.size()).sum();
+            c.add(new StringReader(OntoBrepWriter.partDocument("FineRing", "Fine ring", "fine-ring", ring)), "", RDFFormat.TURTLE);
+            String fine = GRASP + "FineRing";
+            new Annotator(c, files).annotate(fine);
+            double setup = (System.nanoTime() - t0) / 1e9;
+            List<Double> runs = new ArrayList<>();
+            for (int i = 0; i < 3; i++) {
+                runs.add(seconds(() -> planner.planPoses(fine, SCHUNK)));
+            }
+            String read = SparqlFiles.appendValues(files.read("brep/triangles.rq"), "?object", List.of("<" + fine + ">"));
+            double baseline = median(3, () -> QueryResults.asList(c.prepareTupleQuery(read).evaluate()));
+            System.out.println(String.format(Locale.ROOT,
+                    "  %,d-triangle ring (generated and annotated in %.1f s): plan.ru first %.2f s, then %.2f s, %.2f s (%s); "
+                            + "brep/triangles.rq %.2f s, ratio (first) %.1f (target <= 5 s)",
+                    triangles, setup, runs.get(0), runs.get(1), runs.get(2), counts(c, fine), baseline, runs.get(0) / baseline));
+        } finally {
+            repository.shutDown();
+        }
+    }
+
+    /** "modes m (v valid, e executable), p poses of c candidates" of the object with the Schunk gripper. */
+    private String counts(RepositoryConnection c, String object) {
+        List<BindingSet> rows = QueryResults.asList(c.prepareTupleQuery(SparqlFiles.appendValues(files.read("planning/modes.rq"),
+                "(?object ?gripper)", List.of("(<" + object + "> <" + SCHUNK + ">)"))).evaluate());
+        java.util.Map<String, BindingSet> modes = new java.util.LinkedHashMap<>();
+        rows.forEach(b -> modes.putIfAbsent(b.getValue("mode").stringValue(), b));
+        long valid = modes.values().stream().filter(b -> bool(b, "isValid")).count();
+        long executable = modes.values().stream().filter(b -> bool(b, "isExecutable")).count();
+        long poses = modes.values().stream().filter(b -> bool(b, "isExecutable"))
+                .mapToLong(b -> ((Literal) b.getValue("poseCount")).longValue()).sum();
+        return String.format(Locale.ROOT, "%d modes, %d valid, %d executable, %d collision-free poses stored", modes.size(), valid,
+                executable, poses);
+    }
+
+    private static boolean bool(BindingSet b, String name) {
+        return b.getValue(name) != null && ((Literal) b.getValue(name)).booleanValue();
+    }
+
+    private static double median(int n, Runnable r) {
+        List<Double> t = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            t.add(seconds(r));
+        }
+        t.sort(null);
+        return t.get(n / 2);
+    }
+
+    private static double seconds(Runnable r) {
+        long t = System.nanoTime();
+        r.run();
+        return (System.nanoTime() - t) / 1e9;
+    }
+}
