@@ -25,10 +25,16 @@ const classpath = [join(plugin, 'target', 'test-classes'), join(plugin, 'target'
 const main = 'local.kb.grasp.bench.AnnotationBenchmark';
 // 1. everything in a fresh JVM ("cold" = nothing compiled yet); 2. a second fresh JVM that first
 // runs the server's start-up warm-up, then annotates: what an operator meets after `npm start`
-// (`npm run bench -- --http-only` runs step 3 alone)
+// (`npm run bench -- --http-only` runs step 3 alone, `-- --poses-only` the pose planner's figures alone)
+if (process.argv.includes('--poses-only')) {
+  run('java', ['-Xmx4g', '-cp', classpath, `-Dproject.root=${root}`, 'local.kb.grasp.bench.PoseBenchmark'], root);
+  process.exit(0);
+}
 if (!process.argv.includes('--http-only')) {
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main], root);
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main, '--after-warm-up'], root);
+  // the pose planner (issue 9): plan.ru for every demo part and a 100,000-triangle part
+  run('java', ['-Xmx4g', '-cp', classpath, `-Dproject.root=${root}`, 'local.kb.grasp.bench.PoseBenchmark'], root);
 }
 // 3. the same over HTTP, against the real server
 await overHttp();
