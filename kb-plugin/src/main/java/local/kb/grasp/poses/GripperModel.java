@@ -1,7 +1,6 @@
 package local.kb.grasp.poses;
 
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
@@ -72,7 +71,7 @@ final class GripperModel {
     final List<Link> links;
     final double[] approachAxis;
     /** capability IRI → its pads, one per face list, in the order the store lists them. */
-    private final Map<String, List<Pad>> pads = new LinkedHashMap<>();
+    private final Map<String, List<Pad>> pads = new java.util.concurrent.ConcurrentHashMap<>();
     private final GraphReading<?> reading;
 
     private GripperModel(String iri, List<Link> links, double[] approachAxis, GraphReading<?> reading) {

@@ -223,6 +223,10 @@ class PlanningQueriesTest {
             assertEquals(1, own.forPair("planning/selected-grasp.rq", cube, PlanningStore.SCHUNK).size());
             assertEquals(other, own.forPair("planning/grasps.rq", cube, PlanningStore.SCHUNK).get(0).getValue("pose").stringValue());
 
+            // a row that changes nothing (Face1 is not flagged) keeps the plans
+            own.update(SparqlFiles.fillValues(own.files.read("annotation/no-grasp.ru"), "(?face ?noGrasp)",
+                    List.of("(<http://kb.local/rest/kb/cad/cube-block.owl#Face1> false)")));
+            assertEquals(grasps.size(), own.forPair("planning/grasps.rq", cube, PlanningStore.SCHUNK).size());
             // flag Face3 (x = 0) noGrasp: the cube's modes go at once, so nothing stale is read
             String face3 = "http://kb.local/rest/kb/cad/cube-block.owl#Face3";
             own.update(SparqlFiles.fillValues(own.files.read("annotation/no-grasp.ru"), "(?face ?noGrasp)", List.of("(<" + face3 + "> true)")));
