@@ -81,6 +81,11 @@ final class GripperModel {
         this.reading = reading;
     }
 
+    /** A gripper made of the given links (no capabilities): for checking placements alone. */
+    static GripperModel of(String iri, List<Link> links, double[] approachAxis) {
+        return new GripperModel(iri, List.copyOf(links), Vec.unit(approachAxis), null);
+    }
+
     static <N> GripperModel read(GraphReading<N> g, N gripper) {
         String iri = g.graph.iri(gripper);
         double[] axis = g.vector(g.graph.object(gripper, GRASP.APPROACH_AXIS.stringValue()));

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.List;
 import java.util.Random;
 
 import org.junit.jupiter.api.Test;
@@ -96,6 +97,44 @@ class CollisionGeometryTest {
         assertEquals(Math.sqrt(3), cube.distance(new double[] {11, 11, 11}, 100), 1e-9);
         assertEquals(3, cube.distance(new double[] {5, 5, 7}, 100), 1e-9, "inside: to the nearest face");
         assertArrayEquals(new double[] {0, 0, 0, 10, 10, 10}, cube.bounds(), 0);
+    }
+
+    /** The cube scaled by s and moved by (dx, dy, dz). */
+    static double[] box(double s, double dx, double dy, double dz) {
+        double[] t = cube();
+        for (int i = 0; i < t.length; i += 3) {
+            t[i] = t[i] * s + dx;
+            t[i + 1] = t[i + 1] * s + dy;
+            t[i + 2] = t[i + 2] * s + dz;
+        }
+        return t;
+    }
+
+    @Test
+    void fullContainmentIsACollisionThoughNoTrianglesCross() {
+        GripperModel.Link small = new GripperModel.Link("urn:small", Rigid.IDENTITY, new TriangleMesh(box(0.1, 0, 0, 0)), null);
+        GripperModel.Link big = new GripperModel.Link("urn:big", Rigid.IDENTITY, new TriangleMesh(box(10, 0, 0, 0)), null);
+        PartModel part = new PartModel("urn:part", box(5, 0, 0, 0)); // 50 mm cube on the table z = 0
+        double[] down = {0, 0, -1};
+        // a 1 mm link inside the part (at 20, 20, 20): no triangle crosses, the link is inside
+        Collisions.Hit inside = new Collisions(part, GripperModel.of("urn:g", List.of(small), down))
+                .check(Rigid.translation(new double[] {20, 20, 20}), 0, 0, down, 0);
+        assertEquals("part", inside.obstacle());
+        assertEquals(Collisions.Stage.GRASP, inside.stage());
+        // the part inside a 100 mm link
+        Collisions.Hit around = new Collisions(part, GripperModel.of("urn:g", List.of(big), down))
+                .check(Rigid.translation(new double[] {-25, -25, 0}), 0, 0, down, 0);
+        assertEquals("part", around.obstacle());
+        // the small link beside the part, approaching from above through free space: free
+        assertEquals(null, new Collisions(part, GripperModel.of("urn:g", List.of(small), down))
+                .check(Rigid.translation(new double[] {60, 20, 20}), 0, 0, down, 30));
+        // … but approaching sideways from inside the part's column it sweeps through the part
+        Collisions.Hit swept = new Collisions(part, GripperModel.of("urn:g", List.of(small), down))
+                .check(Rigid.translation(new double[] {60, 20, 20}), 0, 0, new double[] {1, 0, 0}, 40);
+        assertEquals(Collisions.Stage.APPROACH, swept.stage());
+        // below the table
+        assertEquals("table", new Collisions(part, GripperModel.of("urn:g", List.of(small), down))
+                .check(Rigid.translation(new double[] {60, 20, -0.5}), 0, 0, down, 0).obstacle());
     }
 
     @Test

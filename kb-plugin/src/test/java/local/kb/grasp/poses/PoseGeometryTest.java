@@ -29,6 +29,7 @@ import static local.kb.grasp.poses.IndependentGeometry.*;
  * the finger frames and, from outside, the condition's distance; no link penetrates the part or
  * the table or holds it (or is held by it); and the way there is free: the fingers closing from
  * the pre-grasp opening (every 0.5 mm) and the whole gripper along the approach (every 2 mm).
+ * The suction gripper's poses likewise collision-free (their cups on the face: PlanningQueriesTest).
  */
 class PoseGeometryTest {
     private static PlanningStore kb;
@@ -39,7 +40,31 @@ class PoseGeometryTest {
         kb = new PlanningStore();
         for (String part : PlanningStore.DEMO_PARTS) {
             kb.plan(PlanningStore.GRASP + part, PlanningStore.SCHUNK);
+            kb.plan(PlanningStore.GRASP + part, PlanningStore.VACUUM);
         }
+    }
+
+    /** The suction gripper: no link of a stored pose in the part or the table, at the grasp or on the approach. */
+    @ParameterizedTest
+    @ValueSource(strings = {"CubeBlock", "CylinderBasic", "GraspDevObj", "BearingRing", "SlottedBlock", "FlangedShaft"})
+    void everyCollisionFreeSuctionPoseIsFree(String part) {
+        String object = PlanningStore.GRASP + part;
+        List<double[][]> partMesh = shape(object, false);
+        double table = minZ(partMesh);
+        List<String> problems = new ArrayList<>();
+        for (Pose p : poses(object, PlanningStore.VACUUM).values()) {
+            String hit = pathCollision(p, Map.of(), partMesh, table);
+            for (Map.Entry<String, double[]> link : p.links().entrySet()) {
+                String atGrasp = collision(placed(link.getValue(), shape(link.getKey(), false), new double[3]), partMesh, table);
+                if (atGrasp != null) {
+                    hit = link.getKey() + " hits the " + atGrasp + " at the grasp";
+                }
+            }
+            if (hit != null) {
+                problems.add(p.pose().replaceAll(".*#", "") + ": " + hit);
+            }
+        }
+        assertTrue(problems.isEmpty(), String.join("\n", problems));
     }
 
     @AfterAll
@@ -60,7 +85,7 @@ class PoseGeometryTest {
         String object = PlanningStore.GRASP + part;
         List<double[][]> partMesh = shape(object, false);
         double table = minZ(partMesh);
-        Map<String, Pose> poses = poses(object);
+        Map<String, Pose> poses = poses(object, PlanningStore.SCHUNK);
         Map<String, String[]> modes = new HashMap<>(); // mode -> capability, condition, condition class
         for (BindingSet b : kb.forPair("planning/modes.rq", object, PlanningStore.SCHUNK)) {
             modes.put(b.getValue("mode").stringValue(), new String[] {b.getValue("capability").stringValue(),
@@ -266,26 +291,27 @@ class PoseGeometryTest {
         return new double[][] {p, u, {lo, hi}};
     }
 
-    private static Map<String, Pose> poses(String object) {
+    private static Map<String, Pose> poses(String object, String gripper) {
         Map<String, double[]> gripperPoses = new HashMap<>();
-        for (BindingSet b : kb.forPair("planning/grasps.rq", object, PlanningStore.SCHUNK)) {
+        for (BindingSet b : kb.forPair("planning/grasps.rq", object, gripper)) {
             gripperPoses.put(b.getValue("pose").stringValue(), matrix(b, "a"));
         }
         Map<String, Pose> poses = new LinkedHashMap<>();
-        for (BindingSet b : kb.forPair("planning/poses.rq", object, PlanningStore.SCHUNK)) {
+        for (BindingSet b : kb.forPair("planning/poses.rq", object, gripper)) {
             if (!((Literal) b.getValue("isCollisionFree")).booleanValue()) {
                 continue;
             }
             String pose = b.getValue("pose").stringValue();
             Pose p = poses.computeIfAbsent(pose, k -> new Pose(b.getValue("mode").stringValue(), pose,
-                    d(b, "jawOpening"), d(b, "preGraspJawOpening"),
+                    b.getValue("jawOpening") == null ? 0 : d(b, "jawOpening"),
+                    b.getValue("preGraspJawOpening") == null ? 0 : d(b, "preGraspJawOpening"),
                     new double[] {d(b, "approachX"), d(b, "approachY"), d(b, "approachZ")}, d(b, "approachDistance"),
                     gripperPoses.get(pose), new LinkedHashMap<>()));
             p.links().put(b.getValue("link").stringValue(), matrix(b, "l"));
         }
         for (Pose p : poses.values()) {
             assertTrue(p.gripper() != null, p.pose() + " is in grasps.rq");
-            assertEquals(3, p.links().size(), p.pose() + ": body and two fingers");
+            assertEquals(gripper.equals(PlanningStore.SCHUNK) ? 3 : 2, p.links().size(), p.pose() + ": every link with a shape");
         }
         return poses;
     }
