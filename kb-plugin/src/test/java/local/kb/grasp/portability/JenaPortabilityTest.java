@@ -82,6 +82,46 @@ class JenaPortabilityTest {
         }
     }
 
+    /**
+     * plan.ru on both engines (RDF4J without inference, as the product's store runs), then the
+     * robot program's grasps.rq and the GUI's modes.rq: the same modes, ranks, reasons and poses.
+     * Numbers compared to 1e-4 (the engines hand the planner the triangles in different orders).
+     */
+    @Test
+    void planningAgreesBetweenRdf4jAndJena() throws Exception {
+        SailRepository rdf4j = new SailRepository(new MemoryStore());
+        rdf4j.init();
+        Dataset jena = DatasetFactory.createTxnMem();
+        GraspFunctionsForJena.register();
+        List<String> pairs = List.of("(<" + GRASP + "CubeBlock> <" + GRIPPERS.get(0) + ">)",
+                "(<" + GRASP + "BearingRing> <" + GRIPPERS.get(0) + ">)", "(<" + GRASP + "CubeBlock> <" + GRIPPERS.get(1) + ">)");
+        try (RepositoryConnection connection = rdf4j.getConnection()) {
+            for (Path file : ontologyFiles()) {
+                connection.add(file.toFile(), RDFFormat.TURTLE);
+                RDFDataMgr.read(jena, file.toUri().toString());
+            }
+            for (String update : files.annotationUpdates()) {
+                connection.prepareUpdate(files.read(update)).execute();
+                UpdateAction.parseExecute(files.read(update), jena);
+            }
+            for (String pair : pairs) {
+                String plan = SparqlFiles.restrictRows(files.read("planning/plan.ru"), "(?object ?gripper)", List.of(pair));
+                connection.prepareUpdate(plan).execute();
+                UpdateAction.parseExecute(plan, jena);
+            }
+            for (String pair : pairs) {
+                for (String file : List.of("planning/grasps.rq", "planning/modes.rq")) {
+                    String query = SparqlFiles.appendValues(files.read(file), "(?object ?gripper)", List.of(pair));
+                    Set<String> fromRdf4j = ResultRows.rounded(rows(connection, query)), fromJena = ResultRows.rounded(rows(jena, query));
+                    assertFalse(fromRdf4j.isEmpty(), file + " " + pair);
+                    assertEquals(fromRdf4j, fromJena, file + " for " + pair);
+                }
+            }
+        } finally {
+            rdf4j.shutDown();
+        }
+    }
+
     private List<Path> ontologyFiles() throws Exception {
         try (var walk = java.nio.file.Files.walk(files.root().resolveSibling("ontologies"))) {
             return walk.filter(p -> p.toString().endsWith(".ttl")).sorted().toList();
