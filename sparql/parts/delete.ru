@@ -1,7 +1,7 @@
-# Deletes a part with everything it owns: its geometric conditions, every node of its
-# OntoBREP shape (compound, solids, shells, faces, wires, edges, vertices, points,
-# surfaces, curves, directions, triangulations, triangles) with all their statements and
-# the statements that point at them, the header of the file it came from, its placements in an
+# Deletes a part with everything it owns: its grasp modes and poses, saved grasps, its geometric
+# conditions, every node of its OntoBREP shape (compound, solids, shells, faces, wires, edges,
+# vertices, points, surfaces, curves, directions, triangulations, triangles) with all their
+# statements and the statements that point at them, the header of the file it came from, its placements in an
 # assembly, and the object's own statements: afterwards nothing in the part's namespace remains
 # (nothing at all once the last part of an imported assembly file is deleted).
 # A client fills EVERY `VALUES ?object { }` block with the part's IRI; unchanged (empty
@@ -12,6 +12,23 @@ PREFIX cad: <http://kb.local/rest/kb/cad.owl#>
 PREFIX grasp: <http://kb.local/rest/kb/bd-thesis-dev.owl#>
 PREFIX smerobotics: <http://kb.local/rest/kb/smerobotics.owl#>
 PREFIX swdl: <http://kb.local/rest/kb/swdl.owl#>
+
+# 0. its planning results (as planning/forget.ru: grasp modes with poses, link placements, matrices,
+#    directions, score terms) and the operator's saved grasps of it
+DELETE { ?node ?p ?o }
+WHERE {
+  VALUES ?object { }
+  {
+    ?mode a grasp:GraspMode ; grasp:forObject ?object .
+    ?mode (grasp:hasGraspPose|grasp:gripperPose|grasp:approachDirection|grasp:linkPlacement
+           |grasp:transformation|grasp:scoreTerm)* ?node .
+  }
+  UNION
+  {
+    ?node a grasp:SelectedGrasp ; grasp:forObject ?object .
+  }
+  ?node ?p ?o .
+} ;
 
 # 1. the geometric conditions that contain its faces
 DELETE { ?condition ?p ?o }

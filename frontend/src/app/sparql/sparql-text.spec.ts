@@ -15,7 +15,7 @@ describe('VALUES helpers on the real sparql/ files', () => {
   it('fills every empty VALUES block of delete.ru and both of no-grasp.ru', () => {
     const del = fillValues(sparql('parts/delete.ru'), '?object', [iri(O)]);
     expect(del).not.toMatch(/VALUES \?object \{\s*\}/);
-    expect(del.split(`VALUES ?object { <${O}> }`).length - 1).toBe(8); // 7 operations' blocks and the header comment
+    expect(del.split(`VALUES ?object { <${O}> }`).length - 1).toBe(9); // 8 operations' blocks and the header comment
     const ng = fillValues(sparql('annotation/no-grasp.ru'), '(?face ?noGrasp)', ['(<urn:f> true)']);
     expect(ng.split('VALUES (?face ?noGrasp) { (<urn:f> true) }').length - 1).toBe(2);
   });

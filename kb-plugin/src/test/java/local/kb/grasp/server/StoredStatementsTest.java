@@ -22,6 +22,7 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 
 import local.kb.grasp.parts.Solids;
+import local.kb.grasp.planning.GraspPlanner;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
@@ -32,6 +33,7 @@ import local.kb.grasp.sparql.SparqlFiles;
 class StoredStatementsTest {
     private static final String GRASP = "http://kb.local/rest/kb/bd-thesis-dev.owl#";
     private static final String CAD = "http://kb.local/rest/kb/cad/";
+    private static final String SCHUNK = "http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox";
     private static final SparqlFiles FILES = SparqlFiles.ofProject();
     private static final Path ONTOLOGIES = FILES.root().resolveSibling("ontologies");
     private ServerFixture f;
@@ -102,7 +104,16 @@ class StoredStatementsTest {
         parts.put(pillow + "#PillowBlock", pillow);
         for (String object : parts.keySet()) {
             annotate(object);
+            // planned with the Schunk gripper, the best pose saved: modes, poses and the saved grasp go with the part
+            assertEquals(204, f.update(GraspPlanner.planUpdate(FILES, object, SCHUNK)).statusCode());
+            List<String> poses = column(FILES.read("planning/grasps.rq"), "(?object ?gripper)", "(<" + object + "> <" + SCHUNK + ">)", "pose");
+            if (!poses.isEmpty()) {
+                assertEquals(204, f.update(SparqlFiles.fillValues(FILES.read("planning/save-grasp.ru"), "(?object ?gripper ?pose)",
+                        List.of("(<" + object + "> <" + SCHUNK + "> <" + poses.get(0) + ">)"))).statusCode());
+            }
         }
+        assertTrue(count("PREFIX grasp: <" + GRASP + "> SELECT (COUNT(*) AS ?n) WHERE { ?s a grasp:SelectedGrasp }") >= 3,
+                "the cube, the slotted block and the grasp development object have executable grasps");
         assertEquals(204, f.update(SparqlFiles.fillValues(FILES.read("annotation/no-grasp.ru"), "(?face ?noGrasp)",
                 List.of("(<" + CAD + "cube-block.owl#Face1> true)"))).statusCode());
         for (Map.Entry<String, String> part : parts.entrySet()) {
@@ -113,6 +124,8 @@ class StoredStatementsTest {
             delete(part.getKey());
             assertEquals(0, mentioning(prefix), part.getKey() + ": nothing in its namespace remains");
             assertEquals(0, mentioningObject(part.getKey()), part.getKey() + ": nothing names it");
+            assertEquals(0, count("PREFIX grasp: <" + GRASP + "> SELECT (COUNT(*) AS ?n) WHERE { ?m grasp:forObject ?o "
+                    + "FILTER NOT EXISTS { ?o ?p ?x } }"), part.getKey() + ": no mode or saved grasp of a deleted part");
             assertEquals(size - owned, count("SELECT (COUNT(*) AS ?n) WHERE { ?s ?p ?o }"), part.getKey() + ": exactly its own statements went (COUNT)");
             assertEquals(size - owned, f.size(), part.getKey() + ": exactly its own statements went (size)");
         }
@@ -177,12 +190,23 @@ class StoredStatementsTest {
                 + "\") || (isIRI(?o) && STRSTARTS(STR(?o), \"" + prefix + "\"))) }"));
         all.addAll(construct("CONSTRUCT { <" + iri + "> ?p ?o } WHERE { <" + iri + "> ?p ?o }"));
         all.addAll(construct("CONSTRUCT { ?s ?p <" + iri + "> } WHERE { ?s ?p <" + iri + "> }"));
+        // what is about it: its grasp modes' and saved grasps' own statements (saved grasps are in grasp:)
+        all.addAll(construct("CONSTRUCT { ?s ?p ?o } WHERE { ?s ?q <" + iri + "> ; ?p ?o }"));
         return all.size();
     }
 
     /** Statements with {@code iri} as subject or object. */
     private long mentioningObject(String iri) throws Exception {
         return count("SELECT (COUNT(*) AS ?n) WHERE { { <" + iri + "> ?p ?o } UNION { ?s ?p <" + iri + "> } }");
+    }
+
+    /** One column of a query file's rows for a trailing VALUES restriction. */
+    private List<String> column(String query, String variables, String row, String name) throws Exception {
+        var r = f.get("/repositories/kb?query=" + ServerFixture.enc(SparqlFiles.appendValues(query, variables, List.of(row))), "text/csv");
+        assertEquals(200, r.statusCode(), r.body());
+        List<String> lines = r.body().lines().toList();
+        int index = List.of(lines.get(0).split(",")).indexOf(name);
+        return lines.stream().skip(1).map(l -> l.split(",")[index]).toList();
     }
 
     private long count(String q) throws Exception {
