@@ -47,7 +47,7 @@ class StockServerCompatibilityIT {
         try (StockRdf4jServer stock = StockRdf4jServer.startWith(List.of(pluginJar));
                 KnowledgeBaseServer embedded = KnowledgeBaseServer.start(StoreConfig.forTests(tmp.resolve("data"), ontologies));
                 RepositoryConnection local = embedded.repository().getConnection()) {
-            // the configuration docker-compose's init service creates (LMDB, no inference)
+            // the configuration docker-compose's init service creates (NativeStore, no inference)
             stock.createRepository("kb", Files.readString(files.root().resolveSibling("deploy").resolve("kb-repository.ttl")));
             for (Path file : ontologyFiles) {
                 stock.upload(Files.readString(file));

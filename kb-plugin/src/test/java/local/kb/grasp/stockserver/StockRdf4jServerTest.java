@@ -122,7 +122,7 @@ class StockRdf4jServerTest {
 			long t0 = System.nanoTime();
 			server.createRepository("kb", Files.readString(config));
 			server.upload(DATA);
-			// the LMDB store, asserted statements only: g1, g2 are Grippers, and nothing infers them Devices
+			// asserted statements only: g1, g2 are Grippers, and nothing infers them Devices
 			assertEquals(2, server.select("SELECT ?d { ?d a <urn:ex:Gripper> }").size());
 			assertEquals(0, server.select("SELECT ?d { ?d a <urn:ex:Device> }").size());
 			assertEquals(2, server.select("SELECT ?d { ?d a/<http://www.w3.org/2000/01/rdf-schema#subClassOf>* <urn:ex:Device> }").size());
