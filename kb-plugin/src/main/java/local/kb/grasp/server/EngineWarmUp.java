@@ -17,13 +17,14 @@ import org.eclipse.rdf4j.rio.RDFFormat;
 
 import local.kb.grasp.annotation.Annotator;
 import local.kb.grasp.parts.Brep;
+import local.kb.grasp.planning.GraspPlanner;
 import local.kb.grasp.parts.OntoBrepWriter;
 import local.kb.grasp.parts.Solids;
 import local.kb.grasp.parts.Vec3;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * Runs the annotation, matching and drawing queries on three generated prisms and on a fan of
+ * Runs the annotation, matching, drawing and planning queries on generated prisms and on a fan of
  * nearly antiparallel faces ({@link #antiparallelFan}) in a throw-away store of the same kind
  * (the LMDB store of {@link KnowledgeBaseStore}, in a temporary folder), so that the JVM has compiled the
  * query engine, the store and the plugin functions before an operator's first annotation.
@@ -49,6 +50,7 @@ public final class EngineWarmUp {
      */
     private static final int PRISM_REHEARSALS = 2;
     private static final int FAN_REHEARSALS = 5;
+    private static final int PLAN_REPETITIONS = 3;
 
     private EngineWarmUp() {}
 
@@ -73,6 +75,14 @@ public final class EngineWarmUp {
                         files.read("planning/matches.rq"), "(?object ?gripper)", List.of(values))).evaluate());
                 QueryResults.asList(connection.prepareTupleQuery(SparqlFiles.appendValues(
                         files.read("brep/triangles.rq"), "?object", List.of("<" + GRASP + name + ">"))).evaluate());
+            }
+            // The pose planner (plan.ru: sampling, collision checks, scoring) on a small block: the
+            // first plan in a fresh JVM is two to three times slower than later ones
+            String block = "WarmUpBlock";
+            load(connection, Solids.regularPrismTurtle(block, 4, 40, 30));
+            annotator.annotate(GRASP + block);
+            for (int r = 0; r < PLAN_REPETITIONS; r++) {
+                connection.prepareUpdate(GraspPlanner.planUpdate(files, GRASP + block, SCHUNK)).execute();
             }
             // The pair search runs per candidate pair, and a prism of 500 sides has only ~1,000 of
             // them (a 3,000-sided one has 25,501): without this part the pair path stays in the
