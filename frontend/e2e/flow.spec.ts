@@ -132,29 +132,45 @@ test('10 · plain words with units: reasons, ranges, hover labels, the part\'s l
   await deletePart(b.iri);
 });
 
-test('11 · Settings: "Test connection" tries the URL as typed; Save refuses what is not an http(s) URL', async ({ page }) => {
+test('11 · Settings: "Test connection" tries the URLs as typed; Save refuses what is not an http(s) URL', async ({ page }) => {
   await page.goto(base() + '/settings');
   const field = page.getByLabel(/Store URL/);
+  const importField = page.getByLabel(/STEP import URL/);
   await field.fill('http://127.0.0.1:9/repositories/kb');
   await page.getByRole('button', { name: 'Test connection' }).click();
-  await expect(page.getByRole('alert')).toContainText('127.0.0.1:9');
-  await expect(page.getByRole('alert')).toContainText('unreachable');
+  const storeAlert = page.getByRole('alert').filter({ hasText: 'the store at' });
+  await expect(storeAlert).toContainText('127.0.0.1:9');
+  await expect(storeAlert).toContainText('unreachable');
+  // the STEP import's default follows the store URL as typed: the same origin
+  await expect(page.getByTestId('import-error')).toContainText('The STEP import at http://127.0.0.1:9/import/step is unreachable');
   await expect(page.locator('.store')).toContainText('Store: /repositories/kb');
   await field.fill('/repositories/kb');
   await page.getByRole('button', { name: 'Test connection' }).click();
-  await expect(page.getByRole('status')).toContainText('Connected to /repositories/kb');
+  await expect(page.getByRole('status').filter({ hasText: 'Connected' })).toContainText('Connected to /repositories/kb');
+  await expect(page.getByTestId('import-status')).toHaveText('The STEP import at /import/step answers');
   for (const bad of ['ftp://example.org/kb', 'javascript:alert(1)', 'repositories kb']) {
     await field.fill(bad);
     await page.getByRole('button', { name: 'Save' }).click();
     await expect(page.getByTestId('url-invalid')).toContainText('Not saved');
     await expect(page.locator('.store')).toContainText('Store: /repositories/kb');
   }
+  await field.fill('/repositories/kb');
+  await importField.fill('ftp://example.org/import/step');
+  await page.getByRole('button', { name: 'Save' }).click();
+  await expect(page.getByTestId('import-url-invalid')).toContainText('Not saved');
   await expectAccessible(page, 'Settings with a refused URL');
+  // a path that is not the import: said so
+  await importField.fill('/repositories/kb/size');
+  await page.getByRole('button', { name: 'Test connection' }).click();
+  await expect(page.getByTestId('import-error')).toContainText('/repositories/kb/size');
+  await importField.fill(base() + '/import/step');
   await field.fill('http://127.0.0.1:7200/repositories/kb');
   await page.getByRole('button', { name: 'Save' }).click();
   await expect(page.locator('.store')).toContainText('Store: http://127.0.0.1:7200/repositories/kb');
+  await expect(page.getByRole('status')).toContainText(`STEP import: ${base()}/import/step`);
   await page.getByRole('button', { name: 'Use the default' }).click();
   await expect(page.locator('.store')).toContainText('Store: /repositories/kb');
+  await expect(importField).toHaveValue('');
 });
 
 test('12 · states that mislead no more: store down, not annotated, deleted or malformed parts', async ({ page }) => {

@@ -1,5 +1,5 @@
 // Starts the real knowledge base server (kb-plugin/target/kb-server.jar) for tests and benchmarks.
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -20,21 +20,47 @@ export function freePort() {
   });
 }
 
+/** The STEP importer's interpreter (step-import/.venv, made by scripts/step-import-env.mjs). */
+export const stepPython = join(root, 'step-import', '.venv', process.platform === 'win32' ? 'Scripts/python.exe' : 'bin/python');
+
+/** Throws a clear error when the STEP importer's environment is missing: the GUI tests upload STEP files. */
+export function requireStepImport() {
+  if (!existsSync(stepPython)) {
+    throw new Error(`${stepPython} is missing: the GUI tests and benchmarks convert STEP files, so the server needs the STEP importer's `
+      + 'Python environment. Create it with "node scripts/step-import-env.mjs" at the top of the checkout (npm test does it).');
+  }
+}
+
 /**
- * Starts the server on a free port with a fresh DATA_DIR; resolves once it answers.
+ * Writes STEP files made with OpenCascade (step_import.samples: the test parts, or with
+ * `bench` the benchmark parts) into a fresh temporary folder and returns it.
+ */
+export function makeStepSamples(bench = false) {
+  requireStepImport();
+  const dir = mkdtempSync(join(tmpdir(), 'kb-e2e-step-'));
+  const r = spawnSync(stepPython, ['-m', 'step_import.samples', ...(bench ? ['--bench'] : []), dir],
+    { cwd: join(root, 'step-import'), encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`python -m step_import.samples failed (${r.status}): ${r.stderr || r.error}`);
+  return dir;
+}
+
+/**
+ * Starts the server on a free port with a fresh DATA_DIR; resolves once it answers and its
+ * STEP converter (a warm worker) is ready.
  * @returns {Promise<{ url: string, stop(): Promise<void> }>}
  */
 export async function startServer(staticDir = join(root, 'frontend', 'dist', 'browser')) {
   const jar = join(root, 'kb-plugin', 'target', 'kb-server.jar');
   if (!existsSync(jar)) throw new Error(`${jar} is missing: build it with "mvn -q -B -DskipTests package"`);
   if (!existsSync(join(staticDir, 'index.html'))) throw new Error(`${staticDir} has no built GUI: run "npm run build" in frontend/`);
+  requireStepImport();
   const port = await freePort();
   const dataDir = mkdtempSync(join(tmpdir(), 'kb-e2e-'));
   const child = spawn('java', ['-jar', jar], {
     cwd: root,
     // WARM_UP=off: no start-up warm-up of the query engine competing with the tests for the CPU
     env: { WARM_UP: 'off', ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, STATIC_DIR: staticDir,
-      ONTOLOGIES_DIR: join(root, 'ontologies') },
+      ONTOLOGIES_DIR: join(root, 'ontologies'), STEP_IMPORT: 'on', STEP_IMPORT_DIR: join(root, 'step-import') },
     stdio: ['ignore', 'pipe', 'pipe'],
   });
   let log = '';
@@ -44,9 +70,14 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
   const deadline = Date.now() + 120_000;
   for (;;) {
     if (child.exitCode !== null) throw new Error(`the server exited (${child.exitCode}):\n${log}`);
+    // the STEP converter loads OpenCascade in the background: the tests (and the benchmark's warm worker) want it ready
+    if (/STEP import: |STEP converter could not start/.test(log)) {
+      child.kill('SIGTERM');
+      throw new Error(`the server's STEP converter did not start:\n${log}`);
+    }
     try {
       const r = await fetch(`${url}/repositories/kb/size`);
-      if (r.ok) break;
+      if (r.ok && /STEP import ready/.test(log)) break;
     } catch {
       /* not up yet */
     }

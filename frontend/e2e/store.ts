@@ -54,3 +54,43 @@ export async function annotate(iri: string): Promise<void> {
 export function boxFaces(box: Box): string[] {
   return [1, 2, 3, 4, 5, 6].map((n) => box.face(n));
 }
+
+/** The store's statement count (GET /repositories/kb/size): unchanged after a refused upload. */
+export async function storeSize(): Promise<number> {
+  const r = await fetch(base() + '/repositories/kb/size');
+  if (!r.ok) throw new Error(`size: ${r.status}`);
+  return Number(await r.text());
+}
+
+/** A STEP file the global setup made with OpenCascade (step_import.samples), by name. */
+export function stepSample(name: string): Buffer {
+  return readFileSync(join(process.env['E2E_STEP_DIR']!, name));
+}
+
+/** The committed demo STEP file (its part is a demo part of the store). */
+export function demoStep(): Buffer {
+  return readFileSync(join(here, '..', '..', 'step-import', 'demo', 'pillow-block.step'));
+}
+
+/** The namespace a STEP file gets (POST /import/step, nothing stored). */
+export async function stepNamespace(step: Buffer): Promise<string> {
+  const r = await fetch(base() + '/import/step', { method: 'POST', headers: { 'Content-Type': 'model/step' }, body: new Uint8Array(step) });
+  if (!r.ok) throw new Error(`/import/step: ${r.status} ${await r.text()}`);
+  await r.arrayBuffer();
+  return r.headers.get('X-Import-Namespace')!;
+}
+
+/** The parts stored from a STEP file (by its namespace): IRI → label. */
+export async function partsOfStepFile(step: Buffer): Promise<Map<string, string>> {
+  const query = sparql('parts/in-namespace.rq') + `\nVALUES ?namespace { "${await stepNamespace(step)}" }\n`;
+  const r = await fetch(base() + '/repositories/kb', { method: 'POST',
+    headers: { 'Content-Type': 'application/x-www-form-urlencoded', Accept: 'application/sparql-results+json' }, body: new URLSearchParams({ query }) });
+  if (!r.ok) throw new Error(`in-namespace.rq: ${r.status} ${await r.text()}`);
+  const rows = (await r.json()).results.bindings as { object: { value: string }; label?: { value: string } }[];
+  return new Map(rows.map((b) => [b.object.value, b.label?.value ?? '']));
+}
+
+/** Deletes whatever a STEP file put into the store, so that a test starts without it. */
+export async function deleteStepFile(step: Buffer): Promise<void> {
+  for (const iri of (await partsOfStepFile(step)).keys()) await deletePart(iri);
+}

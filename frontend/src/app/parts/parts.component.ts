@@ -1,13 +1,27 @@
 import { ChangeDetectionStrategy, Component, ElementRef, OnInit, afterRenderEffect, computed, inject, signal, viewChild } from '@angular/core';
 import { RouterLink } from '@angular/router';
 import { StoreErrorComponent } from '../shared/store-error.component';
-import { PartSummary, PartsService, UploadProgress, UploadedPart } from './parts.service';
+import { isStepFile } from '../step-import/step-answer';
+import { PartSummary, PartsService, PreparedFile, UploadProgress, UploadedPart } from './parts.service';
 
 interface Duplicate {
   fileName: string;
   file: File;
   labels: string;
   existing: UploadedPart[];
+  /** the file as converted: replacing it does not convert it again */
+  prepared: PreparedFile;
+  step: boolean;
+}
+
+/** A finished upload: the parts it added (an assembly's several), the first one leads on to the Annotator. */
+interface Added {
+  fileName: string;
+  labels: string;
+  iri: string;
+  label: string;
+  iris: string[];
+  warnings: string[];
 }
 
 @Component({
@@ -28,8 +42,13 @@ export class PartsComponent implements OnInit {
     return this.parts().filter((p) => !q || p.label.toLowerCase().includes(q) || p.iri.toLowerCase().includes(q));
   });
   protected readonly upload = signal<UploadProgress | null>(null);
+  /** seconds in the current stage of an upload (a STEP conversion may take a while): ticks once a second */
+  private readonly stageSince = signal(0);
+  private readonly now = signal(0);
+  protected readonly stageSeconds = computed(() => Math.max(0, Math.floor((this.now() - this.stageSince()) / 1000)));
   protected readonly uploadError = signal<{ fileName: string; error: unknown } | null>(null);
-  protected readonly added = signal<{ fileName: string; labels: string; iri: string } | null>(null);
+  protected readonly added = signal<Added | null>(null);
+  protected readonly fresh = computed(() => new Set(this.added()?.iris ?? []));
   protected readonly duplicate = signal<Duplicate | null>(null);
   protected readonly deleted = signal<string | null>(null);
   protected readonly toDelete = signal<PartSummary | null>(null);
@@ -74,26 +93,36 @@ export class PartsComponent implements OnInit {
 
   protected async replace(): Promise<void> {
     const d = this.duplicate();
-    if (d) await this.send(d.file, true);
+    if (d) await this.send(d.file, true, d.prepared);
   }
 
-  private async send(file: File, replace: boolean): Promise<void> {
+  private async send(file: File, replace: boolean, prepared?: PreparedFile): Promise<void> {
     this.uploadError.set(null);
     this.added.set(null);
     this.duplicate.set(null);
     this.deleted.set(null);
+    this.now.set(Date.now());
+    const tick = setInterval(() => this.now.set(Date.now()), 1000);
+    const progress = (p: UploadProgress) => {
+      if (p.step !== this.upload()?.step) this.stageSince.set(Date.now());
+      this.upload.set(p);
+    };
     try {
-      const result = await this.service.upload(file, file.name, (p) => this.upload.set(p), { replace });
+      const result = await this.service.upload(file, file.name, progress, { replace, prepared });
       const labels = (parts: UploadedPart[]) => parts.map((p) => p.label).join(', ');
       if (result.status === 'exists') {
-        this.duplicate.set({ fileName: file.name, file, labels: labels(result.existing), existing: result.existing });
+        this.duplicate.set({ fileName: file.name, file, labels: labels(result.existing), existing: result.existing, prepared: result.prepared,
+          step: isStepFile(file.name) });
       } else {
         await this.refresh();
-        this.added.set({ fileName: file.name, labels: labels(result.parts), iri: result.parts[0].iri });
+        const first = result.parts[0];
+        this.added.set({ fileName: file.name, labels: labels(result.parts), iri: first.iri, label: first.label,
+          iris: result.parts.map((p) => p.iri), warnings: result.warnings });
       }
     } catch (e) {
       this.uploadError.set({ fileName: file.name, error: e });
     } finally {
+      clearInterval(tick);
       this.upload.set(null);
     }
   }

@@ -2,7 +2,9 @@ import { Injectable, inject } from '@angular/core';
 import { KbError, endPosition } from '../sparql/kb-error';
 import { KnowledgeBase } from '../sparql/knowledge-base.service';
 import { QueryFiles } from '../sparql/query-files.service';
-import { appendValues, bool, fillValues, iri, localName, num, str } from '../sparql/sparql-text';
+import { appendValues, bool, fillValues, iri, literal, localName, num, str } from '../sparql/sparql-text';
+import { isStepFile } from '../step-import/step-answer';
+import { StepImport } from '../step-import/step-import.service';
 
 export interface PartSummary {
   iri: string;
@@ -29,8 +31,12 @@ export interface UploadedPart {
   label: string;
 }
 
-/** How an upload ended: added, or refused because its part is already in the store (nothing changed). */
-export type UploadResult = { status: 'added'; parts: UploadedPart[] } | { status: 'exists'; parts: UploadedPart[]; existing: UploadedPart[] };
+/**
+ * How an upload ended: added, or refused because its part is already in the store (nothing
+ * changed). `warnings`: what a conversion stage said about the file (the STEP import's).
+ */
+export type UploadResult = { status: 'added'; parts: UploadedPart[]; warnings: string[] }
+  | { status: 'exists'; parts: UploadedPart[]; existing: UploadedPart[]; warnings: string[]; prepared: PreparedFile };
 
 /** One stage of an upload as the progress display names it ("Step 2 of 4: Uploading"). */
 export interface UploadProgress {
@@ -45,6 +51,15 @@ export interface PreparedFile {
   body: Blob;
   contentType: string;
   fileName: string;
+  /** what the conversion said about the file, to show the operator */
+  warnings: string[];
+  /** the one namespace of every IRI of a converted STEP file: the same file gets the same one */
+  namespace?: string;
+}
+
+/** The first stage of an upload, by file: a STEP file is converted, RDF is taken as it is. */
+export function firstStage(fileName: string): string {
+  return isStepFile(fileName) ? 'Converting the STEP file to OntoBREP' : 'Reading the file';
 }
 
 /**
@@ -56,6 +71,7 @@ export interface PreparedFile {
 export class PartsService {
   private readonly kb = inject(KnowledgeBase);
   private readonly files = inject(QueryFiles);
+  private readonly stepImport = inject(StepImport);
   private cached?: { at: number; parts: Promise<PartSummary[]> };
 
   async list(): Promise<PartSummary[]> {
@@ -84,28 +100,49 @@ export class PartsService {
     });
   }
 
-  /** The RDF to upload: today the file itself by its extension; the place for a conversion stage (STEP). */
-  async prepare(file: Blob, fileName: string): Promise<PreparedFile> {
+  /**
+   * The RDF to upload: a STEP file (.step/.stp, any case) converted to OntoBREP Turtle by the
+   * STEP import, RDF files as they are (by extension). `onSent`: how much of a STEP file has
+   * reached the converter (0..1).
+   */
+  async prepare(file: Blob, fileName: string, onSent?: (fraction: number) => void): Promise<PreparedFile> {
+    if (isStepFile(fileName)) {
+      const converted = await this.stepImport.convert(file, onSent);
+      return { body: converted.turtle, contentType: 'text/turtle', fileName, warnings: converted.warnings, namespace: converted.namespace || undefined };
+    }
     const contentType = contentTypeOf(fileName);
-    if (!contentType) throw new KbError(`unknown file type; upload .ttl (Turtle), .owl/.rdf (RDF/XML) or .jsonld (JSON-LD)`, 415);
-    return { body: file, contentType, fileName };
+    if (!contentType) throw new KbError(`unknown file type; upload .ttl (Turtle), .owl/.rdf (RDF/XML), .jsonld (JSON-LD) or a STEP file (.step, .stp)`, 415);
+    return { body: file, contentType, fileName, warnings: [] };
+  }
+
+  /** The parts whose shape lives in the namespace (sparql/parts/in-namespace.rq): a converted file that is already in the store. */
+  private async inNamespace(namespace: string): Promise<UploadedPart[]> {
+    const r = await this.kb.query(appendValues(await this.files.get('parts/in-namespace.rq'), '?namespace', [literal(namespace)]), 'Reading the store');
+    return r.results.bindings.map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!) }));
   }
 
   /**
-   * Uploads an RDF file into a temporary named graph, checks that it holds an OntoBREP part
-   * that is not in the store yet, then moves it into the default graph; otherwise drops the
-   * graph (store unchanged). `replace: true` first deletes the parts of the file that are
-   * already in the store (their conditions and flags go with them).
+   * Uploads a file (RDF, or STEP converted first) into a temporary named graph, checks that it
+   * holds an OntoBREP part that is not in the store yet, then moves it into the default graph;
+   * otherwise drops the graph (store unchanged). A converted STEP file that is already in the
+   * store (its namespace is) is refused before anything is sent to the store. `replace: true`
+   * first deletes the parts of the file that are already in the store (their conditions and
+   * flags go with them).
    */
-  async upload(file: Blob, fileName: string, onProgress: (p: UploadProgress) => void, options: { replace?: boolean } = {}): Promise<UploadResult> {
+  async upload(file: Blob, fileName: string, onProgress: (p: UploadProgress) => void, options: { replace?: boolean; prepared?: PreparedFile } = {}): Promise<UploadResult> {
     const steps = options.replace ? 5 : 4;
     let step = 0;
     const stage = (name: string, fraction?: number, advance = true) => {
       if (advance) step += 1;
       onProgress({ stage: name, step, steps, fraction });
     };
-    stage('Reading the file');
-    const prepared = await this.prepare(file, fileName);
+    const first = options.prepared ? 'Reading the converted file' : firstStage(fileName);
+    stage(first);
+    // a file refused as already stored comes back with its conversion: "Replace" does not convert it again
+    const prepared = options.prepared ?? await this.prepare(file, fileName, (f) => stage(first, f < 1 ? f : undefined, false));
+    const warnings = prepared.warnings;
+    const sameFile = prepared.namespace ? await this.inNamespace(prepared.namespace) : [];
+    if (sameFile.length && !options.replace) return { status: 'exists', parts: sameFile, existing: sameFile, warnings, prepared };
     // the shapes in the store before this upload (the temporary graph is part of the default graph of many stores)
     const before = this.kb.query(await this.files.get('parts/shaped-objects.rq'), 'Reading the store')
       .then((r) => new Set(r.results.bindings.map((b) => str(b, 'object')!)));
@@ -125,10 +162,11 @@ export class PartsService {
       if (parts.length === 0) {
         throw new KbError(`the file is valid RDF but holds no OntoBREP part (no object with smerobotics:shape and faces); nothing was added`, 422);
       }
-      const existing = parts.filter((p) => stored.has(p.iri));
+      // the file's parts that are stored, and whatever else of the same converted file is (never a mix of both)
+      const existing = [...parts.filter((p) => stored.has(p.iri)), ...sameFile.filter((p) => !parts.some((q) => q.iri === p.iri))];
       if (existing.length && !options.replace) {
         await this.discard(graph);
-        return { status: 'exists', parts, existing };
+        return { status: 'exists', parts, existing, warnings, prepared };
       }
       if (existing.length) {
         stage('Removing the stored version');
@@ -140,7 +178,7 @@ export class PartsService {
       stage('Adding the part to the store');
       await this.kb.update(fillValues(await this.files.get('parts/accept-upload.ru'), '?graph', [iri(graph)]), 'Adding the part', { infer: false });
       this.cached = undefined;
-      return { status: 'added', parts };
+      return { status: 'added', parts, warnings };
     } catch (e) {
       await this.discard(graph);
       throw e;

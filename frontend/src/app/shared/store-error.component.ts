@@ -1,6 +1,7 @@
 import { ChangeDetectionStrategy, Component, computed, input, output } from '@angular/core';
 import { RouterLink } from '@angular/router';
 import { KbError, errorText } from '../sparql/kb-error';
+import { StepImportError } from '../step-import/step-answer';
 
 /** Where the operator acted, a failed store request: the message, a retry, and where to fix the store URL. */
 @Component({
@@ -10,7 +11,8 @@ import { KbError, errorText } from '../sparql/kb-error';
   template: `
     <div class="error" role="alert">
       <span>{{ prefix() }}{{ text() }}</span>
-      @if (storeProblem()) { <span> · <a routerLink="/settings">Check the store URL in Settings</a></span> }
+      @if (importProblem()) { <span> · <a routerLink="/settings">Check the STEP import URL in Settings</a></span> }
+      @else if (storeProblem()) { <span> · <a routerLink="/settings">Check the store URL in Settings</a></span> }
       @if (retryable()) { <button type="button" class="retry" (click)="retry.emit()">Retry</button> }
     </div>
   `,
@@ -26,6 +28,11 @@ export class StoreErrorComponent {
   /** unreachable, refused, failing or timed out: the store, not the operator's input */
   protected readonly storeProblem = computed(() => {
     const e = this.error();
-    return e instanceof KbError && (e.status === 0 || e.status >= 500 || e.status === 404 || e.status === 403);
+    return e instanceof KbError && !(e instanceof StepImportError) && (e.status === 0 || e.status >= 500 || e.status === 404 || e.status === 403);
+  });
+  /** the STEP import is not where the settings say, or switched off there */
+  protected readonly importProblem = computed(() => {
+    const e = this.error();
+    return e instanceof StepImportError && e.settingsHint;
   });
 }

@@ -22,6 +22,11 @@ export function iri(value: string): string {
   return `<${value}>`;
 }
 
+/** A string as a SPARQL literal for VALUES rows: quotes, backslashes and line breaks escaped. */
+export function literal(value: string): string {
+  return `"${value.replace(/[\\"]/g, (c) => '\\' + c).replace(/\n/g, '\\n').replace(/\r/g, '\\r')}"`;
+}
+
 /** Inserts `VALUES ?var { <iri> … }` on every `#@restrict ?var` line. */
 export function restrict(text: string, variable: string, iris: string[]): string {
   const marker = new RegExp(`^([ \\t]*)#@restrict \\?${variable}[ \\t]*$`, 'gm');

@@ -1,0 +1,69 @@
+import { Injectable, inject } from '@angular/core';
+import { SettingsService } from '../sparql/settings.service';
+import { StepImportError, StepImportInfo, readImportHeaders, stepImportError } from './step-answer';
+
+/** A converted STEP file: its parts as OntoBREP Turtle, stored nowhere yet. */
+export interface StepConversion extends StepImportInfo {
+  turtle: Blob;
+}
+
+/**
+ * The endpoint's own limit (QUERY_TIMEOUT_SECONDS, 30 s by default) ends a slow conversion with
+ * a 503; the browser waits longer than any such limit, so that the operator reads the server's
+ * reason, not a guess of the client's.
+ */
+const TIMEOUT_MS = 600_000;
+
+/** The STEP import (POST /import/step): a STEP file in, its parts as OntoBREP Turtle out. Stores nothing. */
+@Injectable({ providedIn: 'root' })
+export class StepImport {
+  private readonly settings = inject(SettingsService);
+
+  get url(): string {
+    return this.settings.stepImportUrl();
+  }
+
+  /** `onSent`: the share of the file sent so far (0..1); the conversion follows. */
+  convert(file: Blob, onSent?: (fraction: number) => void): Promise<StepConversion> {
+    const url = this.url;
+    return new Promise((resolve, reject) => {
+      const xhr = new XMLHttpRequest();
+      xhr.open('POST', url);
+      // browsers give .step files no type, or a wrong one: the endpoint wants it said
+      xhr.setRequestHeader('Content-Type', 'model/step');
+      xhr.setRequestHeader('Accept', 'text/turtle, application/json;q=0.5');
+      xhr.responseType = 'blob';
+      xhr.timeout = TIMEOUT_MS;
+      xhr.upload.onprogress = (e) => e.lengthComputable && onSent?.(e.loaded / e.total);
+      xhr.onload = async () => {
+        if (xhr.status >= 200 && xhr.status < 300) {
+          const body = xhr.response as Blob;
+          resolve({ ...readImportHeaders((name) => xhr.getResponseHeader(name)), turtle: body.slice(0, body.size, 'text/turtle') });
+        } else {
+          reject(stepImportError(xhr.status, await (xhr.response as Blob | null)?.text() ?? '', url));
+        }
+      };
+      xhr.onerror = () => reject(stepImportError(0, '', url));
+      xhr.ontimeout = () => reject(new StepImportError(`The STEP import at ${url} gave no answer within ${TIMEOUT_MS / 1000} s`, 503, false));
+      xhr.send(file);
+    });
+  }
+
+  /**
+   * Whether a STEP import answers at `url` (Settings' "Test connection"): an empty file is
+   * refused with a 400 by a working endpoint without converting anything; any other answer is
+   * the endpoint's error in words.
+   */
+  async probe(url: string): Promise<void> {
+    let r: Response;
+    try {
+      r = await fetch(url, { method: 'POST', headers: { 'Content-Type': 'model/step', Accept: 'application/json' }, body: new Blob([]) });
+    } catch {
+      throw stepImportError(0, '', url);
+    }
+    const text = await r.text();
+    if (r.status === 400 && /empty/.test(text)) return;
+    if (r.ok || r.status === 400) throw new StepImportError(`${url} answers, but not as a STEP import (HTTP ${r.status})`, r.status, true);
+    throw stepImportError(r.status, text, url);
+  }
+}
