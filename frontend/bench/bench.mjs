@@ -14,6 +14,7 @@ import { chromium } from '@playwright/test';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { startServer } from '../e2e/server.mjs';
+import { stepUploadBench } from './step-upload.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const G = 'http://kb.local/rest/kb/bd-thesis-dev.owl#';
@@ -84,10 +85,19 @@ if (process.env.BENCH_TURTLE_OUT) {
   (await import('node:fs')).writeFileSync(process.env.BENCH_TURTLE_OUT, turtle);
   process.exit(0);
 }
+const only = process.env.BENCH_ONLY; // 'open': opening parts only, 'step': the STEP upload only
 const server = await startServer(process.env.BENCH_STATIC_DIR || undefined);
 const CUBE = G + 'CubeBlock';
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 try {
+  if (only !== 'step') await openingBench();
+  if (only !== 'open') await stepUploadBench(server, median);
+} finally {
+  await server.stop();
+}
+
+/** Opening parts (the cube, the 100k part) and the 100k part against STLLoader. */
+async function openingBench() {
   const t0 = Date.now();
   const up = await fetch(`${server.url}/repositories/kb/statements`, { method: 'POST', headers: { 'Content-Type': 'text/turtle' }, body: turtle });
   if (!up.ok) throw new Error(`upload failed: ${up.status} ${await up.text()}`);
@@ -183,6 +193,4 @@ try {
   console.log(`  a deep link (reload) into the 100k part's Annotator: navigation start -> first frame ${(median(results.map((r) => r.gui.deepLinkMs)) / 1000).toFixed(2)} s`);
   console.log(`  of which the store's answers (faces.rq + triangles.rq) ${(storeMs / 1000).toFixed(2)} s; the GUI after the answers `
     + `(JSON, parse, first frame) ${(clientMs / 1000).toFixed(2)} s = ${(clientMs / stlMs).toFixed(1)}x STLLoader's fetch + parse + frame`);
-} finally {
-  await server.stop();
 }

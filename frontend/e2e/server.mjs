@@ -32,15 +32,21 @@ export function requireStepImport() {
 }
 
 /**
- * Writes STEP files made with OpenCascade (step_import.samples: the test parts, or with
- * `bench` the benchmark parts) into a fresh temporary folder and returns it.
+ * Writes STEP files made with OpenCascade (step_import.samples: the test parts; with `names`
+ * only those of the test or benchmark parts, e.g. ['bench-bsplines-160.step']) into a fresh
+ * temporary folder and returns it.
+ * @param {string[]} [names]
  */
-export function makeStepSamples(bench = false) {
+export function makeStepSamples(names) {
   requireStepImport();
   const dir = mkdtempSync(join(tmpdir(), 'kb-e2e-step-'));
-  const r = spawnSync(stepPython, ['-m', 'step_import.samples', ...(bench ? ['--bench'] : []), dir],
-    { cwd: join(root, 'step-import'), encoding: 'utf8' });
-  if (r.status !== 0) throw new Error(`python -m step_import.samples failed (${r.status}): ${r.stderr || r.error}`);
+  const args = names
+    ? ['-c', 'import os, sys\nfrom step_import import samples\nfrom step_import.quiet import claim_stdout\nclaim_stdout()\n'
+      + 'parts = {**samples.TEST_PARTS, **samples.BENCH_PARTS}\n'
+      + 'for name in sys.argv[2:]:\n    open(os.path.join(sys.argv[1], name), "wb").write(parts[name]())\n', dir, ...names]
+    : ['-m', 'step_import.samples', dir];
+  const r = spawnSync(stepPython, args, { cwd: join(root, 'step-import'), encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`step_import.samples failed (${r.status}): ${r.stderr || r.error}`);
   return dir;
 }
 
