@@ -87,6 +87,7 @@ export async function benchStore({ root, prismFile }) {
       await new Promise((r) => setTimeout(r, 200));
     }
     for (const name of Object.values(DEMO)) await annotate(GRASP + name);
+    await measure(); // a first round compiles the paths (the server runs with WARM_UP=off), not counted
     const small = await measure();
     const smallInfo = `${await parts()} parts, ${await size()} statements`;
 
@@ -117,7 +118,7 @@ export async function benchStore({ root, prismFile }) {
     const steps = {};
     steps.upload = await timed(() => post(`${kb}/statements?context=${encodeURIComponent(`<${graph}>`)}`, 'text/turtle', renamed('gui')));
     steps.check = await timed(() => query(`${sparql('parts/uploaded-objects.rq')}\nVALUES ?graph { <${graph}> }`));
-    steps.accept = await timed(() => update(sparql('parts/accept-upload.ru').split('VALUES ?graph { }').join(`VALUES ?graph { <${graph}> }`)));
+    steps.accept = await timed(() => update(sparql('parts/accept-upload.ru').split('<urn:upload:the-upload>').join(`<${graph}>`)));
     const gui = steps.upload + steps.check + steps.accept;
     const prismDelete = await timed(() => deletePart('http://example.org/bench/prism-gui#RegularPrism3000'));
 
