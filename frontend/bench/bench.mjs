@@ -5,9 +5,13 @@
 //   browser saw them, are the baseline of the same run;
 // - the 100,000-triangle part from the BrepService.load call to the first frame, against
 //   three.js's STLLoader on a binary STL of the same triangles (target <= 4x).
+// - a STEP file (the 160-face part with 70 B-spline faces) from "Upload New Part" to annotated
+//   and drawn (target <= 5 s, warm converter): bench/step-upload.mjs.
 //   npm run bench:gui        (root)   or   npm run bench   (frontend/)
-// Needs kb-plugin/target/kb-server.jar and the built GUI (frontend/dist/browser, or
-// BENCH_STATIC_DIR); starts the server on a free port with a temporary DATA_DIR.
+//   BENCH_ONLY=open: the openings only; BENCH_ONLY=step: the STEP upload only
+// Needs kb-plugin/target/kb-server.jar, the built GUI (frontend/dist/browser, or
+// BENCH_STATIC_DIR) and step-import/.venv; starts the server on a free port with a temporary
+// DATA_DIR (its STEP converter ready).
 // BENCH_TRACE=file.json writes CDP performance traces of the last openings (file.json: the cube, file-100k.json).
 import { build } from 'esbuild';
 import { chromium } from '@playwright/test';

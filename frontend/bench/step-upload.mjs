@@ -4,8 +4,9 @@
 // runs): the file chosen in "Upload New Part" -> converted (POST /import/step) -> uploaded,
 // checked, added -> the "Next" link -> the Annotator's first frame -> "Skip no-grasp
 // annotations" -> the conditions listed. The operator's two clicks are made as soon as their
-// controls show. Baseline of the same run: the same file converted over HTTP from node (what
-// `npm run bench -- --step` measures), just before each GUI run.
+// controls show. Baselines of the same run, just before each GUI run, from node: the same file
+// converted over HTTP (what `npm run bench -- --step` measures), and its Turtle uploaded once,
+// plainly, into a graph of its own (what the store needs at least to take the part in).
 // BENCH_ONLY=step npm run bench:gui   runs this alone; BENCH_STEP_ALL=0 skips annotating every
 // part of the file (the benchmark file has 26 solids, so 26 parts).
 import { chromium } from '@playwright/test';
@@ -54,13 +55,23 @@ async function deleteParts(kb, namespace) {
   }
 }
 
-/** One conversion over HTTP from node: { ms, namespace, parts, inWorker }. */
+/** One conversion over HTTP from node: { ms, namespace, parts, inWorker, turtle }. */
 async function convertOverHttp(url, step) {
   const t = performance.now();
   const r = await post(`${url}/import/step`, 'model/step', step, 'text/turtle');
-  await r.arrayBuffer();
+  const turtle = Buffer.from(await r.arrayBuffer());
   return { ms: performance.now() - t, namespace: r.headers.get('X-Import-Namespace'), parts: Number(r.headers.get('X-Import-Parts')),
-    inWorker: Number(r.headers.get('X-Import-Seconds')) * 1000 };
+    inWorker: Number(r.headers.get('X-Import-Seconds')) * 1000, turtle };
+}
+
+/** The store taking in the same Turtle from node, one plain upload into a graph of its own (dropped afterwards, not timed). */
+async function ingestOverHttp(kb, turtle) {
+  const graph = `urn:bench:ingest-${Date.now()}`;
+  const t = performance.now();
+  await post(`${kb}/statements?context=${encodeURIComponent(`<${graph}>`)}`, 'text/turtle', turtle);
+  const ms = performance.now() - t;
+  await post(`${kb}/statements`, 'application/sparql-update', `DROP SILENT GRAPH <${graph}>`);
+  return ms;
 }
 
 export async function stepUploadBench(server, median) {
@@ -85,6 +96,7 @@ export async function stepUploadBench(server, median) {
       for (let i = 0; i < count; i++) {
         await deleteParts(kb, first.namespace);
         const baseline = await convertOverHttp(server.url, step);
+        const ingest = await ingestOverHttp(kb, baseline.turtle);
         await page.goto(`${server.url}/parts`);
         await page.locator('[data-testid=parts-table] tbody tr[data-part]').first().waitFor({ timeout: 60_000 });
         // a moment to read the list, as in the opening benchmark (the Annotator's code and a renderer get ready meanwhile)
@@ -114,13 +126,14 @@ export async function stepUploadBench(server, median) {
         });
         // what the operator's two clicks waited for nothing but Playwright's reaction
         const reaction = (r.clickNext - r.added) + (r.clickSkip - r.firstFrame);
-        const run = { ...r, total: r.annotated, nodeMs, machine: r.annotated - reaction, baseline: baseline.ms, inWorker: baseline.inWorker };
+        const run = { ...r, total: r.annotated, nodeMs, machine: r.annotated - reaction, baseline: baseline.ms, inWorker: baseline.inWorker, ingest };
         runs.push(run);
         console.log(`run ${i + 1}: file -> annotated and drawn ${run.total.toFixed(0)} ms (without the clicks' reaction ${run.machine.toFixed(0)} ms; `
           + `node saw ${nodeMs.toFixed(0)} ms): converting ${r.convert.toFixed(0)} (its request ${r.importRequest.toFixed(0)}), uploading ${r.upload.toFixed(0)}, `
           + `checking ${r.check.toFixed(0)}, adding + list ${r.add.toFixed(0)} -> notice at ${r.added.toFixed(0)}; Next clicked at ${r.clickNext.toFixed(0)}, `
           + `first frame at ${r.firstFrame.toFixed(0)}; Skip clicked at ${r.clickSkip.toFixed(0)}, conditions at ${r.annotated.toFixed(0)} ms. `
-          + `Baseline (node, POST /import/step) ${baseline.ms.toFixed(0)} ms (in the worker ${baseline.inWorker.toFixed(0)} ms)`);
+          + `Baselines from node: POST /import/step ${baseline.ms.toFixed(0)} ms (in the worker ${baseline.inWorker.toFixed(0)} ms), `
+          + `the store taking in its Turtle (${(baseline.turtle.length / 1e6).toFixed(1)} MB, one plain upload) ${ingest.toFixed(0)} ms`);
       }
       if (process.env.BENCH_STEP_ALL !== '0') everyPart = await annotateEveryPart(page, kb, first.namespace, server.url);
     } finally {
@@ -129,12 +142,13 @@ export async function stepUploadBench(server, median) {
     const m = (k) => median(runs.map((r) => r[k]));
     console.log(`\nmedian of ${runs.length}: ${FILE}, file -> annotated and drawn in the GUI ${(m('total') / 1000).toFixed(2)} s (target <= 5 s; `
       + `without the clicks' reaction ${(m('machine') / 1000).toFixed(2)} s) = ${(m('total') / m('baseline')).toFixed(1)}x the file -> Turtle `
-      + `conversion over HTTP alone (${(m('baseline') / 1000).toFixed(2)} s)`);
+      + `conversion over HTTP alone (${(m('baseline') / 1000).toFixed(2)} s), ${(m('total') / (m('baseline') + m('ingest'))).toFixed(1)}x the conversion `
+      + `plus one plain upload of its Turtle (${((m('baseline') + m('ingest')) / 1000).toFixed(2)} s)`);
     console.log(`  stages (median): converting ${m('convert').toFixed(0)} ms, uploading ${m('upload').toFixed(0)}, checking ${m('check').toFixed(0)}, `
       + `adding + list ${m('add').toFixed(0)}; opening (click -> first frame) ${(median(runs.map((r) => r.firstFrame - r.clickNext))).toFixed(0)}; `
       + `annotating (click -> conditions) ${(median(runs.map((r) => r.annotated - r.clickSkip))).toFixed(0)} ms`);
     if (everyPart) {
-      console.log(`  every part of the file (${everyPart.parts}) opened from the list and annotated in the Annotator, one after the other: `
+      console.log(`  the file's other parts (${everyPart.parts}) opened from the list and annotated in the Annotator, one after the other: `
         + `${(everyPart.ms / 1000).toFixed(1)} s (${(everyPart.ms / everyPart.parts).toFixed(0)} ms a part; `
         + `of it the annotation requests ${(everyPart.annotateMs / 1000).toFixed(1)} s)`);
     }
@@ -148,6 +162,7 @@ export async function stepUploadBench(server, median) {
 async function annotateEveryPart(page, kb, namespace, url) {
   const parts = await partsOf(kb, namespace);
   let annotateMs = 0;
+  let annotated = 0;
   await page.goto(`${url}/parts`);
   const t0 = performance.now();
   for (const { iri } of parts) {
@@ -160,7 +175,8 @@ async function annotateEveryPart(page, kb, namespace, url) {
     await page.getByRole('button', { name: 'Skip no-grasp annotations' }).click();
     await page.getByTestId('categories').waitFor({ timeout: 120_000 });
     annotateMs += performance.now() - a0;
+    annotated++;
     await page.getByRole('navigation', { name: 'Breadcrumb' }).getByRole('link', { name: 'Parts' }).click();
   }
-  return { parts: parts.length, ms: performance.now() - t0, annotateMs };
+  return { parts: annotated, ms: performance.now() - t0, annotateMs };
 }

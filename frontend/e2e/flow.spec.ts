@@ -158,6 +158,7 @@ test('11 · Settings: "Test connection" tries the URLs as typed; Save refuses wh
   await importField.fill('ftp://example.org/import/step');
   await page.getByRole('button', { name: 'Save' }).click();
   await expect(page.getByTestId('import-url-invalid')).toContainText('Not saved');
+  await page.screenshot({ path: 'test-results/screenshots/11-settings-refused.png' });
   await expectAccessible(page, 'Settings with a refused URL');
   // a path that is not the import: said so
   await importField.fill('/repositories/kb/size');

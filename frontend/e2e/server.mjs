@@ -106,3 +106,44 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
     },
   };
 }
+
+/**
+ * Starts the STEP import on its own (`StepImportServer`, as it runs beside a stock RDF4J Server,
+ * docs/deploy.md) on a free port with `env` (CORS_ORIGINS, MAX_BODY_BYTES, STEP_IMPORT, …);
+ * resolves once it is ready (with STEP_IMPORT=on: once its converter is).
+ * @param {Record<string, string>} env
+ * @returns {Promise<{ url: string, stop(): Promise<void> }>}
+ */
+export async function startStepImportService(env) {
+  const jar = join(root, 'kb-plugin', 'target', 'kb-server.jar');
+  requireStepImport();
+  const port = await freePort();
+  const child = spawn('java', ['-cp', jar, 'local.kb.grasp.server.StepImportServer'], {
+    cwd: root,
+    env: { ...process.env, STEP_IMPORT: 'on', ...env, PORT: String(port), HOST: '127.0.0.1', STEP_IMPORT_DIR: join(root, 'step-import') },
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
+  let log = '';
+  child.stdout?.on('data', (d) => (log += d));
+  child.stderr?.on('data', (d) => (log += d));
+  const ready = (env.STEP_IMPORT ?? 'on') === 'on' ? /STEP import ready/ : /STEP import service ready/;
+  const deadline = Date.now() + 120_000;
+  while (!ready.test(log)) {
+    if (child.exitCode !== null) throw new Error(`the STEP import service exited (${child.exitCode}):\n${log}`);
+    if (/STEP import: /.test(log) || Date.now() > deadline) {
+      child.kill('SIGTERM');
+      throw new Error(`the STEP import service did not get ready:\n${log}`);
+    }
+    await new Promise((r) => setTimeout(r, 200));
+  }
+  return {
+    url: `http://127.0.0.1:${port}/import/step`,
+    async stop() {
+      if (child.exitCode !== null) return;
+      const exited = new Promise((r) => child.once('exit', r));
+      child.kill('SIGTERM');
+      await Promise.race([exited, new Promise((r) => setTimeout(r, 15_000))]);
+      if (child.exitCode === null) child.kill('SIGKILL');
+    },
+  };
+}

@@ -5,6 +5,8 @@
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { canvasStats, pixelStats } from './pixels';
+// @ts-expect-error plain JavaScript module, shared with bench/bench.mjs
+import { startStepImportService } from './server.mjs';
 import { SCHUNK, annotate, deleteStepFile, demoStep, partsOfStepFile, stepSample, storeSize } from './store';
 import { rendered } from './view';
 
@@ -121,9 +123,9 @@ test('bad STEP files: a readable error, nothing stored; an unreachable import po
   const before = await storeSize();
   const error = page.getByTestId('upload-error');
   const bad: [string, Buffer, string][] = [
-    ['half.stp', block.subarray(0, Math.floor(block.length / 2)), 'half.stp: The STEP file was refused: the STEP file is truncated'],
-    ['notes.step', Buffer.from('these are my notes, not a CAD file\n'), 'notes.step: The STEP file was refused: not a STEP file'],
-    ['wire.step', stepSample('wire-only.step'), 'wire.step: The STEP file was refused: the STEP file contains no solid and no face'],
+    ['half.stp', block.subarray(0, Math.floor(block.length / 2)), 'half.stp: Refused by the STEP import: the STEP file is truncated'],
+    ['notes.step', Buffer.from('these are my notes, not a CAD file\n'), 'notes.step: Refused by the STEP import: not a STEP file'],
+    ['wire.step', stepSample('wire-only.step'), 'wire.step: Refused by the STEP import: the STEP file contains no solid and no face'],
   ];
   for (const [name, buffer, message] of bad) {
     await chooseFile(page, name, buffer);
@@ -228,4 +230,59 @@ test('the STEP import\'s warnings are shown with the added part', async ({ page 
   await expect(warnings).toContainText('could not be triangulated by OpenCascade');
   await expectAccessible(page, 'the part list with the STEP import\'s warnings');
   await deleteStepFile(sliver);
+});
+
+test('the STEP import as its own service (beside a stock RDF4J Server): its URL in Settings, CORS, its body limit, switched off', async ({ page }) => {
+  type Service = { url: string; stop(): Promise<void> };
+  // two StepImportServer processes on other origins than the GUI's, which they allow (CORS_ORIGINS)
+  const own: Service = await startStepImportService({ CORS_ORIGINS: base(), MAX_BODY_BYTES: '100000' });
+  const off: Service = await startStepImportService({ CORS_ORIGINS: base(), STEP_IMPORT: 'off' });
+  const shaft = stepSample('shaft.step');
+  try {
+    await deleteStepFile(shaft);
+    await page.goto(base() + '/settings');
+    const field = page.getByLabel(/STEP import URL/);
+    await field.fill(own.url);
+    await page.getByRole('button', { name: 'Test connection' }).click();
+    await expect(page.getByTestId('import-status')).toHaveText(`The STEP import at ${own.url} answers (not saved yet)`);
+    await page.getByRole('button', { name: 'Save' }).click();
+    await expect(page.getByRole('status')).toContainText(`STEP import: ${own.url}`);
+
+    await page.getByRole('link', { name: 'Parts', exact: true }).click();
+    await expect(rows(page).first()).toBeVisible();
+    const n = await rows(page).count();
+    const before = await storeSize();
+    // over the service's body limit (100,000 bytes): 413, in words
+    await chooseFile(page, 'big.step', Buffer.concat([shaft, Buffer.alloc(150_000, 0x20)]));
+    const error = page.getByTestId('upload-error');
+    await expect(error).toContainText('big.step: The file is larger than the STEP import accepts (413): request body exceeds the limit of 100000 bytes');
+    expect(await storeSize()).toBe(before);
+    // converted there, stored here
+    await chooseFile(page, 'shaft.step', shaft);
+    await expect(page.getByTestId('upload-done')).toContainText('shaft.step: added Shaft with bore and cone.');
+    await expect(rows(page)).toHaveCount(n + 1);
+    const [iri] = [...(await partsOfStepFile(shaft)).keys()];
+    // bottom and top annuli, the shaft, the cone, the bore
+    await expect(row(page, iri).locator('td').nth(1)).toHaveText('5');
+
+    // an import switched off (STEP_IMPORT=off): 503 with its reason, and the way to the setting
+    await page.goto(base() + '/settings');
+    await field.fill(off.url);
+    await page.getByRole('button', { name: 'Test connection' }).click();
+    await expect(page.getByTestId('import-error')).toContainText('switched off');
+    await page.getByRole('button', { name: 'Save' }).click();
+    await page.getByRole('link', { name: 'Parts', exact: true }).click();
+    const stored = await storeSize();
+    await chooseFile(page, 'block.step', stepSample('block.step'));
+    await expect(error).toContainText('block.step: The STEP import is unavailable or took longer than its time limit (503): the STEP import is switched off');
+    await expect(error.getByRole('link', { name: 'Check the STEP import URL in Settings' })).toBeVisible();
+    expect(await storeSize()).toBe(stored);
+    await expectAccessible(page, 'the part list with the STEP import switched off');
+  } finally {
+    await page.goto(base() + '/settings');
+    await page.getByRole('button', { name: 'Use the default' }).click();
+    await own.stop();
+    await off.stop();
+    await deleteStepFile(shaft);
+  }
 });

@@ -40,11 +40,11 @@ describe('errors of the STEP import in words', () => {
   const url = 'http://127.0.0.1:7201/import/step';
   it('shows the converter\'s reason for a refused file, from JSON or text', () => {
     const json = stepImportError(400, '{"error": "the STEP file is truncated: it does not end with \'END-ISO-10303-21;\'"}', url);
-    expect(json.readable).toBe('The STEP file was refused: the STEP file is truncated: it does not end with \'END-ISO-10303-21;\'');
+    expect(json.readable).toBe('Refused by the STEP import: the STEP file is truncated: it does not end with \'END-ISO-10303-21;\'');
     expect(json.status).toBe(400);
     expect(json.settingsHint).toBe(false);
     expect(stepImportError(400, 'not a STEP file: a STEP file (ISO 10303-21) begins with \'ISO-10303-21;\'\n', url).readable)
-      .toBe('The STEP file was refused: not a STEP file: a STEP file (ISO 10303-21) begins with \'ISO-10303-21;\'');
+      .toBe('Refused by the STEP import: not a STEP file: a STEP file (ISO 10303-21) begins with \'ISO-10303-21;\'');
   });
 
   it('names each status the endpoint answers', () => {

@@ -70,7 +70,7 @@ export function stepImportError(status: number, body: string, url: string): Step
   const m = (text: string, hint = false) => new StepImportError(text, status, hint);
   switch (status) {
     case 0: return m(`The STEP import at ${url} is unreachable`, true);
-    case 400: return m(`The STEP file was refused${reason || ': the converter cannot read it'}`);
+    case 400: return m(`Refused by the STEP import${reason || ': the converter cannot read the file'}`);
     case 404: case 405: return m(`There is no STEP import at ${url} (HTTP ${status})`, true);
     case 413: return m(`The file is larger than the STEP import accepts (413)${reason}`);
     case 415: return m(`The STEP import did not take the file's type (415)${reason}`);
