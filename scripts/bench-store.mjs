@@ -6,9 +6,9 @@
 // Run: npm run bench -- --store   (prints its figures; asserts nothing)
 import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { freePort, post, timed } from './bench-lib.mjs';
 
 const GRASP = 'http://kb.local/rest/kb/bd-thesis-dev.owl#';
 const CAD = 'http://kb.local/rest/kb/cad/';
@@ -140,25 +140,5 @@ export async function benchStore({ root, prismFile }) {
   }
 }
 
-async function post(url, contentType, body, accept) {
-  const r = await fetch(url, { method: 'POST', headers: { 'Content-Type': contentType, ...(accept ? { Accept: accept } : {}) }, body });
-  if (!r.ok) throw new Error(`${url}: HTTP ${r.status} ${await r.text()}`);
-  return r.text();
-}
 
-async function timed(work) {
-  const start = performance.now();
-  await work();
-  return (performance.now() - start) / 1000;
-}
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.on('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-  });
-}

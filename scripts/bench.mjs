@@ -7,11 +7,11 @@
 // converted by POST /import/step with a warm worker, against a cold command-line conversion.
 import { spawn, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join, dirname, delimiter } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { benchStore } from './bench-store.mjs';
+import { freePort, post, timed } from './bench-lib.mjs';
 import { ensureStepImportEnv, stepImportDir } from './step-import-env.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -212,24 +212,9 @@ async function stepImport() {
   }
 }
 
+/** POSTs a body, ignoring the answer. */
 async function request(url, contentType, body) {
-  const r = await fetch(url, { method: 'POST', headers: { 'Content-Type': contentType }, body });
-  if (!r.ok) throw new Error(`${url}: HTTP ${r.status} ${await r.text()}`);
+  await post(url, contentType, body);
 }
 
-async function timed(work) {
-  const start = performance.now();
-  await work();
-  return (performance.now() - start) / 1000;
-}
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.on('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-  });
-}

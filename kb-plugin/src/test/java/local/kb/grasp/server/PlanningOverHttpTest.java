@@ -4,20 +4,11 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayInputStream;
-import java.net.URI;
-import java.net.URLEncoder;
-import java.net.http.HttpClient;
-import java.net.http.HttpRequest;
-import java.net.http.HttpResponse;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.List;
 
 import org.eclipse.rdf4j.model.Literal;
 import org.eclipse.rdf4j.query.BindingSet;
-import org.eclipse.rdf4j.query.resultio.helpers.QueryResultCollector;
-import org.eclipse.rdf4j.query.resultio.sparqljson.SPARQLResultsJSONParser;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -40,7 +31,6 @@ class PlanningOverHttpTest {
     @TempDir
     static Path data;
     private static KnowledgeBaseServer server;
-    private static final HttpClient HTTP = HttpClient.newHttpClient();
     private static final SparqlFiles FILES = SparqlFiles.ofProject();
 
     @BeforeAll
@@ -92,23 +82,10 @@ class PlanningOverHttpTest {
     }
 
     private static void update(String sparql) throws Exception {
-        HttpResponse<String> response = HTTP.send(HttpRequest.newBuilder(URI.create(server.baseUri() + "repositories/kb/statements"))
-                .header("Content-Type", "application/sparql-update")
-                .POST(HttpRequest.BodyPublishers.ofString(sparql)).build(), HttpResponse.BodyHandlers.ofString());
-        assertEquals(204, response.statusCode(), response.body());
+        SparqlOverHttp.update(server.baseUri(), sparql);
     }
 
     private static List<BindingSet> select(String query) throws Exception {
-        HttpResponse<byte[]> response = HTTP.send(HttpRequest.newBuilder(URI.create(server.baseUri() + "repositories/kb"))
-                .header("Content-Type", "application/x-www-form-urlencoded")
-                .header("Accept", "application/sparql-results+json")
-                .POST(HttpRequest.BodyPublishers.ofString("query=" + URLEncoder.encode(query, StandardCharsets.UTF_8))).build(),
-                HttpResponse.BodyHandlers.ofByteArray());
-        assertEquals(200, response.statusCode(), new String(response.body(), StandardCharsets.UTF_8));
-        SPARQLResultsJSONParser parser = new SPARQLResultsJSONParser();
-        QueryResultCollector collector = new QueryResultCollector();
-        parser.setQueryResultHandler(collector);
-        parser.parseQueryResult(new ByteArrayInputStream(response.body()));
-        return collector.getBindingSets();
+        return SparqlOverHttp.select(server.baseUri(), query);
     }
 }

@@ -3,8 +3,6 @@ package local.kb.grasp.server;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.ByteArrayInputStream;
-import java.net.URLEncoder;
 import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
 import java.nio.charset.StandardCharsets;
@@ -16,8 +14,6 @@ import java.util.TreeMap;
 import java.util.stream.Collectors;
 
 import org.eclipse.rdf4j.query.BindingSet;
-import org.eclipse.rdf4j.query.resultio.helpers.QueryResultCollector;
-import org.eclipse.rdf4j.query.resultio.sparqljson.SPARQLResultsJSONParser;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -100,17 +96,7 @@ class StepImportEndpointTest {
     }
 
     static List<BindingSet> select(String query) throws Exception {
-        HttpResponse<byte[]> response = f.http.send(HttpRequest.newBuilder(f.uri("/repositories/kb"))
-                .header("Content-Type", "application/x-www-form-urlencoded")
-                .header("Accept", "application/sparql-results+json")
-                .POST(HttpRequest.BodyPublishers.ofString("query=" + URLEncoder.encode(query, StandardCharsets.UTF_8))).build(),
-                HttpResponse.BodyHandlers.ofByteArray());
-        assertEquals(200, response.statusCode(), new String(response.body(), StandardCharsets.UTF_8));
-        SPARQLResultsJSONParser parser = new SPARQLResultsJSONParser();
-        QueryResultCollector collector = new QueryResultCollector();
-        parser.setQueryResultHandler(collector);
-        parser.parseQueryResult(new ByteArrayInputStream(response.body()));
-        return collector.getBindingSets();
+        return SparqlOverHttp.select(f.server.baseUri(), query);
     }
 
     // ------------------------------------------------------------------ conditions and matches
