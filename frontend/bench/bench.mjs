@@ -3,6 +3,8 @@
 //   view's first frame with the part, for the 12-triangle CubeBlock (target <= 0.5 s) and a
 //   100,000-triangle part (target <= 2 s); the store's answers to the two brep queries, as the
 //   browser saw them, are the baseline of the same run;
+// - the Grasp Planner of the cube with the Schunk gripper by a deep link: first frame (against the
+//   Annotator's in the same run) and the gripper drawn at its best pose, planning on open or with the plan stored;
 // - the 100,000-triangle part from the BrepService.load call to the first frame, against
 //   three.js's STLLoader on a binary STL of the same triangles (target <= 4x).
 //   npm run bench:gui        (root)   or   npm run bench   (frontend/)
@@ -148,6 +150,48 @@ try {
     console.log(`\nmedian of ${runs}, click -> first frame: CubeBlock ${(cubeMs / 1000).toFixed(2)} s (target <= 0.5 s; `
       + `the store's longest answer ${cubeStore.toFixed(0)} ms = ${(cubeMs / cubeStore).toFixed(1)}x of it); 100k part ${(bigMs / 1000).toFixed(2)} s `
       + `(target <= 2 s; the store's longest answer ${(bigStore / 1000).toFixed(2)} s = ${(bigMs / bigStore).toFixed(1)}x of it)\n`);
+    // the Grasp Planner of the cube with the Schunk gripper, opened by a deep link (a reload): the first frame
+    // (the part) against the Annotator's of the same part in the same run, and the gripper drawn at its best
+    // pose, once with planning on open (the plan dropped first) and once with the plan stored
+    const sparql = (f) => readFileSync(join(here, '..', '..', 'sparql', f), 'utf8');
+    const post = async (body) => {
+      const r = await fetch(`${server.url}/repositories/kb/statements`, { method: 'POST', headers: { 'Content-Type': 'application/sparql-update' }, body });
+      if (!r.ok) throw new Error(`update failed: ${r.status} ${await r.text()}`);
+    };
+    for (const f of ['00-remove-stale-conditions.ru', '10-planar-faces.ru', '20-cylindrical-faces.ru']) {
+      await post(sparql(`annotation/${f}`).replace(/^([ \t]*)#@restrict \?object[ \t]*$/gm, `$1VALUES ?object { <${CUBE}> }`));
+    }
+    const SCHUNK = 'http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox';
+    const openPlanner = async (drop) => {
+      if (drop) await post(sparql('planning/forget.ru').replace(/VALUES \?object \{\s*\}/g, `VALUES ?object { <${CUBE}> }`));
+      await page.goto(`${server.url}/parts/${encodeURIComponent(CUBE)}/plan?gripper=${encodeURIComponent(SCHUNK)}`);
+      await page.locator('[data-testid=grasp] [data-testid=pose-position]').waitFor({ timeout: 120_000 });
+      return page.evaluate(() => {
+        const at = (n) => performance.getEntriesByName(n).at(-1)?.startTime ?? NaN;
+        return { frame: at('viewer-first-frame'), planStart: at('planner-plan-start'), planEnd: at('planner-plan-end'), pose: at('planner-pose-shown') };
+      });
+    };
+    const annotatorFrame = async () => {
+      await page.goto(`${server.url}/parts/${encodeURIComponent(CUBE)}/annotate`);
+      await page.locator('app-part-viewer .viewer[data-rendered=true]').waitFor({ timeout: 60_000 });
+      return page.evaluate(() => performance.getEntriesByName('viewer-first-frame').at(-1).startTime);
+    };
+    const planner = { annotator: [], planning: [], stored: [] };
+    for (let i = 0; i < runs; i++) {
+      const a = await annotatorFrame(), p = await openPlanner(true), s = await openPlanner(false);
+      planner.annotator.push(a);
+      planner.planning.push(p);
+      planner.stored.push(s);
+      console.log(`planner run ${i + 1}: deep link -> first frame: Annotator ${a.toFixed(0)} ms, Planner planning on open ${p.frame.toFixed(0)} ms `
+        + `(plan.ru ${p.planStart.toFixed(0)}-${p.planEnd.toFixed(0)} ms, gripper at its pose ${p.pose.toFixed(0)} ms), Planner with the plan stored `
+        + `${s.frame.toFixed(0)} ms (gripper at its pose ${s.pose.toFixed(0)} ms)`);
+    }
+    const am = median(planner.annotator), pm = median(planner.planning.map((r) => r.frame)), sm = median(planner.stored.map((r) => r.frame));
+    console.log(`\nmedian of ${runs}, CubeBlock x Schunk, deep link -> first frame: Grasp Planner planning on open ${(pm / 1000).toFixed(2)} s `
+      + `(${(pm / am).toFixed(2)}x the Annotator's ${(am / 1000).toFixed(2)} s), with the plan stored ${(sm / 1000).toFixed(2)} s (${(sm / am).toFixed(2)}x); `
+      + `gripper drawn at its best pose ${(median(planner.planning.map((r) => r.pose)) / 1000).toFixed(2)} s planning on open `
+      + `(plan.ru ${(median(planner.planning.map((r) => r.planEnd - r.planStart)) / 1000).toFixed(2)} s), `
+      + `${(median(planner.stored.map((r) => r.pose)) / 1000).toFixed(2)} s with the plan stored\n`);
     await page.route('**/bench/stl-page.js', (r) => r.fulfill({ contentType: 'text/javascript', body: bundle.outputFiles[0].text }));
     await page.route('**/bench/part.stl', (r) => r.fulfill({ contentType: 'application/octet-stream', body: stl }));
     for (let i = 0; i < runs; i++) {

@@ -76,3 +76,57 @@ export async function camera(page: Page): Promise<{ eye: number[]; target: numbe
   const parse = (s: string | null) => (s ?? '').split(' ').map(Number);
   return { eye: parse(await v.getAttribute('data-camera')), target: parse(await v.getAttribute('data-target')) };
 }
+
+/**
+ * The gripper on the part, from the view's own pixels: pixels in the finger colour (#2563eb,
+ * lit or shaded), in the match orange, in the collision magenta (#c026d3), how many finger
+ * pixels lie within `near` px of an orange one, and a coarse map of the finger pixels (16 x 16
+ * cells) to see the gripper move. The axis gizmo (blue z, orange-red x) is left out.
+ */
+export async function gripperStats(page: Page, near = 8): Promise<{ finger: number; orange: number; magenta: number; fingerNearOrange: number; cells: number[] }> {
+  return page.evaluate((near) => {
+    const c = document.querySelector('app-part-viewer canvas') as HTMLCanvasElement;
+    const t = document.createElement('canvas');
+    t.width = c.width;
+    t.height = c.height;
+    const ctx = t.getContext('2d')!;
+    ctx.drawImage(c, 0, 0);
+    const w = t.width, h = t.height;
+    const d = ctx.getImageData(0, 0, w, h).data;
+    const gizmo = Math.ceil(112 * (c.width / c.clientWidth));
+    const isOrange = new Uint8Array(w * h), isFinger = new Uint8Array(w * h);
+    let finger = 0, orange = 0, magenta = 0;
+    const cells = new Array(256).fill(0);
+    for (let y = 0; y < h; y++) {
+      for (let x = 0; x < w; x++) {
+        if (x < gizmo && y >= h - gizmo) continue;
+        const i = (y * w + x) * 4, r = d[i], g = d[i + 1], b = d[i + 2];
+        if (r > 120 && r - b > 90 && g > r * 0.3 && g < r * 0.62) { isOrange[y * w + x] = 1; orange++; }
+        if (b > 90 && b > r * 1.7 && b > g * 1.25) {
+          isFinger[y * w + x] = 1;
+          finger++;
+          cells[Math.floor((y * 16) / h) * 16 + Math.floor((x * 16) / w)]++;
+        }
+        if (r > 110 && b > 110 && g < Math.min(r, b) * 0.45) magenta++;
+      }
+    }
+    // orange dilated by `near` px (a box, rows then columns), then the finger pixels inside it
+    const rows = new Uint8Array(w * h);
+    for (let y = 0; y < h; y++) {
+      let run = -1e9;
+      for (let x = 0; x < w; x++) { if (isOrange[y * w + x]) run = x; if (x - run <= near) rows[y * w + x] = 1; }
+      run = 1e9;
+      for (let x = w - 1; x >= 0; x--) { if (isOrange[y * w + x]) run = x; if (run - x <= near) rows[y * w + x] = 1; }
+    }
+    let fingerNearOrange = 0;
+    for (let x = 0; x < w; x++) {
+      let run = -1e9;
+      const hit = new Uint8Array(h);
+      for (let y = 0; y < h; y++) { if (rows[y * w + x]) run = y; if (y - run <= near) hit[y] = 1; }
+      run = 1e9;
+      for (let y = h - 1; y >= 0; y--) { if (rows[y * w + x]) run = y; if (run - y <= near) hit[y] = 1; }
+      for (let y = 0; y < h; y++) if (hit[y] && isFinger[y * w + x]) fingerNearOrange++;
+    }
+    return { finger, orange, magenta, fingerNearOrange, cells };
+  }, near);
+}

@@ -54,3 +54,18 @@ export async function annotate(iri: string): Promise<void> {
 export function boxFaces(box: Box): string[] {
   return [1, 2, 3, 4, 5, 6].map((n) => box.face(n));
 }
+
+/** A SELECT against the store: the rows as plain values. */
+export async function select(text: string): Promise<Record<string, string>[]> {
+  const r = await fetch(base() + '/repositories/kb', {
+    method: 'POST', headers: { 'Content-Type': 'application/x-www-form-urlencoded', Accept: 'application/sparql-results+json' },
+    body: new URLSearchParams({ query: text }),
+  });
+  if (!r.ok) throw new Error(`query: ${r.status} ${await r.text()}`);
+  const json = (await r.json()) as { results: { bindings: Record<string, { value: string }>[] } };
+  return json.results.bindings.map((b) => Object.fromEntries(Object.entries(b).map(([k, v]) => [k, v.value])));
+}
+
+/** A planning query (grasps.rq, modes.rq) of the part with the Schunk gripper. */
+export const planned = (file: 'grasps.rq' | 'modes.rq', part: string) =>
+  select(`${sparql('planning/' + file)}\nVALUES (?object ?gripper) { (<${part}> <${SCHUNK}>) }\n`);

@@ -1,7 +1,7 @@
-import { ChangeDetectionStrategy, Component, computed, effect, inject, input, signal, untracked } from '@angular/core';
+import { ChangeDetectionStrategy, Component, DestroyRef, computed, effect, inject, input, signal, untracked } from '@angular/core';
 import { NgTemplateOutlet } from '@angular/common';
 import { Router, RouterLink } from '@angular/router';
-import { Box3, Group, Object3D, Vector3 } from 'three';
+import { Mesh, Object3D } from 'three';
 import { BrepObject } from '../brep/brep-owl-loader';
 import { BrepService } from '../brep/brep.service';
 import { FaceHighlight, LegendEntry, PartViewerComponent } from '../part-viewer/part-viewer.component';
@@ -9,15 +9,38 @@ import { PartSummary, PartsService } from '../parts/parts.service';
 import { faceLabel, faceName, humanize, paramText } from '../shared/conditions';
 import { StoreErrorComponent } from '../shared/store-error.component';
 import { localName } from '../sparql/sparql-text';
-import { GraspPlannerService, GripperSummary } from './grasp-planner.service';
+import { GraspPlannerService, GripperLinks, GripperSummary } from './grasp-planner.service';
+import { GraspPoseComponent } from './grasp-pose.component';
+import { GHOST_COLOR, GraspScene, TABLE_COLOR, tableUnder } from './grasp-scene';
 import { Capability, GraspMode, GripperInfo, rangeText, statusLine } from './planning';
+import { linkName, mainCause } from './pose-words';
+import {
+  GraspPose, GripperJoints, PlannedMode, SavedGrasp, ScoreTerm, orderByPlan, planIsCurrent, preGraspPlacements,
+} from './poses';
 
 export const MATCH_COLOR = '#f97316';
 const NO_GRASP = '#d62828';
+/** the gripper's contact links (fingers, suction cup) at the pose */
+export const FINGER_COLOR = '#2563eb';
+const BODY_COLOR = '#6b7683';
+/** the link that collides, at a pose that is not collision-free */
+export const COLLISION_COLOR = '#c026d3';
+
+interface ModePoses {
+  mode: string;
+  poses: GraspPose[];
+  terms: Map<string, ScoreTerm[]>;
+}
+
+/** Two frames after now: the part handed to the view has been drawn. */
+const afterTwoFrames = () => new Promise<void>((resolve) => {
+  requestAnimationFrame(() => requestAnimationFrame(() => resolve()));
+  setTimeout(resolve, 1000); // a hidden tab draws no frames: plan anyway
+});
 
 @Component({
   selector: 'app-grasp-planner',
-  imports: [PartViewerComponent, RouterLink, NgTemplateOutlet, StoreErrorComponent],
+  imports: [PartViewerComponent, RouterLink, NgTemplateOutlet, StoreErrorComponent, GraspPoseComponent],
   changeDetection: ChangeDetectionStrategy.OnPush,
   templateUrl: './grasp-planner.component.html',
   styleUrl: './grasp-planner.component.css',
@@ -29,6 +52,8 @@ export class GraspPlannerComponent {
   readonly view = input<string | undefined>();
   readonly match = input<string | undefined>();
   readonly invalid = input<string | undefined>();
+  /** the rank of the pose shown, within the selected match */
+  readonly pose = input<string | undefined>();
 
   private readonly planner = inject(GraspPlannerService);
   private readonly brep = inject(BrepService);
@@ -40,28 +65,39 @@ export class GraspPlannerComponent {
   protected readonly part = signal<BrepObject | null>(null);
   protected readonly summary = signal<PartSummary | null>(null);
   protected readonly notFound = signal(false);
-  protected readonly gripperGroup = signal<Group | null>(null);
   protected readonly partError = signal<unknown>(null);
   protected readonly gripperInfo = signal<GripperInfo | null>(null);
   protected readonly modes = signal<GraspMode[] | null>(null);
   protected readonly planStep = signal<string | null>(null);
   protected readonly planError = signal<unknown>(null);
   protected readonly geometryError = signal<unknown>(null);
+  /** what plan.ru stored for the pair, by match key (null: not read yet) */
+  protected readonly planned = signal<Map<string, PlannedMode> | null>(null);
+  protected readonly posePlanError = signal<unknown>(null);
+  protected readonly planNotice = signal<string | null>(null);
+  protected readonly planning = signal(false);
+  protected readonly saved = signal<SavedGrasp | null>(null);
+  protected readonly links = signal<GripperLinks | null>(null);
+  protected readonly joints = signal<GripperJoints | null>(null);
+  protected readonly scene = signal<GraspScene | null>(null);
+  protected readonly modePoses = signal<ModePoses | null>(null);
+  protected readonly posesError = signal<unknown>(null);
+  protected readonly showApproach = signal(true);
+  protected readonly busy = signal<'saving' | 'clearing' | null>(null);
+  protected readonly saveError = signal<unknown>(null);
   protected readonly partName = computed(() => this.summary()?.label ?? (this.notFound() ? 'Part not found' : '…'));
-  /** bumped when the gripper was moved beside the part, so the view refits */
-  private readonly layout = signal(0);
+  /** the table the part stands on (its lowest point), drawn under it */
+  protected readonly table = computed<Mesh | null>(() => {
+    const part = this.part();
+    return part ? tableUnder(part) : null;
+  });
 
   protected readonly byScore = computed(() => this.view() === 'score');
   protected readonly showInvalid = computed(() => this.invalid() === '1');
   protected readonly status = computed(() => (this.modes() ? statusLine(this.modes()!) : ''));
-  protected readonly visibleModes = computed(() => (this.modes() ?? []).filter((m) => m.valid || this.showInvalid()));
-  /** the selected match: from the URL, else the best one */
-  protected readonly selected = computed<GraspMode | null>(() => {
-    const modes = this.modes();
-    if (!modes?.length) return null;
-    const key = this.match();
-    return modes.find((m) => m.key === key) ?? (modes[0].valid ? modes[0] : null);
-  });
+  /** the matches in the plan's rank order once it is there (executable first), before that by feasibility */
+  protected readonly rankedModes = computed(() => orderByPlan(this.modes() ?? [], this.planned()));
+  protected readonly visibleModes = computed(() => this.rankedModes().filter((m) => m.valid || this.showInvalid()));
   protected readonly categories = computed(() => {
     const info = this.gripperInfo();
     if (!info) return [];
@@ -69,36 +105,126 @@ export class GraspPlannerComponent {
       cap, modes: this.visibleModes().filter((m) => m.capability === cap.iri),
     }));
   });
+  /** the selected match: from the URL, else the saved grasp's, else the best one */
+  protected readonly selected = computed<GraspMode | null>(() => {
+    const modes = this.rankedModes();
+    if (!modes.length) return null;
+    const key = this.match();
+    const fromUrl = key ? modes.find((m) => m.key === key) : undefined;
+    if (fromUrl) return fromUrl;
+    const saved = this.saved(), planned = this.planned();
+    const savedMode = saved && planned ? modes.find((m) => planned.get(m.key)?.iri === saved.mode) : undefined;
+    return savedMode ?? (modes[0].valid ? modes[0] : null);
+  });
+  protected readonly selectedPlan = computed(() => {
+    const m = this.selected();
+    return m ? this.planned()?.get(m.key) : undefined;
+  });
+  protected readonly poses = computed(() => {
+    const loaded = this.modePoses(), plan = this.selectedPlan();
+    return loaded && plan && loaded.mode === plan.iri ? loaded.poses : null;
+  });
+  /** the pose shown: the URL's rank, else the saved pose, else the best */
+  protected readonly poseIndex = computed(() => {
+    const poses = this.poses();
+    if (!poses?.length) return -1;
+    const rank = Number(this.pose());
+    const byRank = rank ? poses.findIndex((p) => p.rank === rank) : -1;
+    if (byRank >= 0) return byRank;
+    const saved = this.saved();
+    const bySaved = saved ? poses.findIndex((p) => p.iri === saved.pose) : -1;
+    return Math.max(bySaved, 0);
+  });
+  protected readonly currentPose = computed(() => this.poses()?.[this.poseIndex()] ?? null);
+  protected readonly currentTerms = computed(() => {
+    const pose = this.currentPose();
+    return pose ? this.modePoses()?.terms.get(pose.iri) ?? [] : [];
+  });
+  protected readonly planStatus = computed(() => {
+    const planned = this.planned(), modes = this.modes();
+    if (!planned?.size || !modes) return null;
+    const valid = modes.filter((m) => m.valid);
+    const executable = valid.filter((m) => planned.get(m.key)?.executable).length;
+    return { executable, valid: valid.length };
+  });
+  protected readonly savedKey = computed(() => {
+    const saved = this.saved(), planned = this.planned();
+    if (!saved || !planned) return null;
+    return [...planned.values()].find((p) => p.iri === saved.mode)?.key ?? null;
+  });
+  /** the contact links of the selected match's capability (fingers, cup) */
+  private readonly contactLinks = computed(() => new Set(this.capOf(this.selected())?.fingers.keys() ?? []));
+
+  /**
+   * The part on its table, and at a pose the gripper's links where poses.rq places them with
+   * their pre-grasp ghost. (Placing the links is part of deriving what the view shows: the same
+   * objects move, so the view keeps the operator's camera.)
+   */
   protected readonly objects = computed<Object3D[]>(() => {
-    const part = this.part();
-    const gripper = this.gripperGroup();
-    this.layout();
-    return [part, gripper].filter((o): o is NonNullable<typeof o> => !!o);
+    const part = this.part(), table = this.table(), scene = this.scene(), pose = this.currentPose();
+    const out: Object3D[] = [part, table].filter((o): o is NonNullable<typeof o> => !!o);
+    if (!part || !scene || !pose) return out;
+    const ghost = this.showApproach() ? preGraspPlacements(pose, this.joints(), this.links()?.own ?? new Map()) : null;
+    scene.place(pose.placements, ghost);
+    if (!this.poseShown) {
+      this.poseShown = true;
+      performance.mark('planner-pose-shown'); // the GUI benchmark reads it
+    }
+    out.push(scene.gripper);
+    if (ghost) out.push(scene.ghost);
+    return out;
   });
   protected readonly highlights = computed<FaceHighlight[]>(() => {
     const m = this.selected();
     const noGrasp = new Set(this.part()?.faces.filter((f) => f.noGrasp).map((f) => f.iri) ?? []);
     const out: FaceHighlight[] = [{ faces: [...noGrasp], color: NO_GRASP }];
+    const scene = this.scene(), pose = this.currentPose();
+    if (scene && pose) {
+      const contact = this.contactLinks();
+      for (const [iri, link] of scene.links) {
+        const color = iri === pose.collidingLink ? COLLISION_COLOR : contact.has(iri) ? FINGER_COLOR : BODY_COLOR;
+        out.push({ faces: link.faces.map((f) => f.iri), color });
+      }
+    }
     if (m) {
-      const cap = this.gripperInfo()?.capabilities.find((c) => c.iri === m.capability);
+      const cap = this.capOf(m);
+      // the finger pads too, unless their finger is the colliding link (that one is all magenta)
+      const colliding = pose?.collidingLink ? scene?.links.get(pose.collidingLink) : undefined;
+      const pads = (cap?.faces ?? []).filter((f) => colliding?.faceIndex(f) === undefined);
       // the face to grip in the match colour; a noGrasp face of an invalid match stays red, outlined: the reason shows
-      out.push({ faces: [...m.faces.filter((f) => !noGrasp.has(f)), ...(cap?.faces ?? [])], color: MATCH_COLOR });
+      out.push({ faces: [...m.faces.filter((f) => !noGrasp.has(f)), ...pads], color: MATCH_COLOR });
       out.push({ faces: m.faces.filter((f) => noGrasp.has(f)), color: MATCH_COLOR, style: 'outline' });
     }
     return out;
   });
   protected readonly focusFaces = computed(() => this.selected()?.faces ?? []);
-  protected readonly legend = computed<LegendEntry[]>(() => [
-    { label: 'selected match (part and fingers)', color: MATCH_COLOR },
-    { label: 'noGrasp face', color: NO_GRASP },
-    ...(this.selected() && !this.selected()!.valid ? [{ label: 'noGrasp face of the selected match', color: MATCH_COLOR, outline: true }] : []),
-  ]);
+  protected readonly legend = computed<LegendEntry[]>(() => {
+    const pose = this.currentPose();
+    const contact = [...this.contactLinks()].map(linkName);
+    const fingers = contact.length && contact.every((n) => n.endsWith('finger')) ? 'fingers' : contact.join(', ') || 'fingers';
+    const out: LegendEntry[] = [{ label: pose ? 'selected match (part faces and gripper pads)' : 'selected match (part faces)', color: MATCH_COLOR },
+      { label: 'noGrasp face', color: NO_GRASP }];
+    if (this.selected() && !this.selected()!.valid) out.push({ label: 'noGrasp face of the selected match', color: MATCH_COLOR, outline: true });
+    if (pose) {
+      out.push({ label: `gripper ${fingers} at the grasp`, color: FINGER_COLOR }, { label: 'gripper body', color: BODY_COLOR });
+      if (pose.collidingLink) out.push({ label: `colliding link (${linkName(pose.collidingLink)})`, color: COLLISION_COLOR });
+      if (this.showApproach()) out.push({ label: 'gripper before the approach (pre-grasp pose)', color: GHOST_COLOR });
+    }
+    if (this.table()) out.push({ label: 'table the part stands on', color: TABLE_COLOR });
+    return out;
+  });
   protected readonly rangeText = rangeText;
   protected readonly faceName = faceName;
   protected readonly localName = localName;
   protected readonly faceLabel = faceLabel;
   protected readonly paramText = paramText;
   protected readonly humanize = humanize;
+  protected readonly mainCause = mainCause;
+
+  /** resolves once the part is drawn: planning (seconds of store CPU) waits for it, so the first frame stays fast */
+  private partDrawn: Promise<void> = Promise.resolve();
+  private readonly poseCache = new Map<string, Promise<Omit<ModePoses, 'mode'>>>();
+  private poseShown = false;
 
   constructor() {
     void this.loadGrippers();
@@ -111,6 +237,11 @@ export class GraspPlannerComponent {
       const gripper = this.gripper();
       untracked(() => void this.loadGripper(id, gripper));
     });
+    effect(() => {
+      const plan = this.selectedPlan();
+      untracked(() => void this.loadPoses(plan));
+    });
+    inject(DestroyRef).onDestroy(() => this.table()?.geometry.dispose());
   }
 
   private async loadGrippers(): Promise<void> {
@@ -128,6 +259,9 @@ export class GraspPlannerComponent {
     this.partError.set(null);
     const shape = this.brep.load(partIri);
     shape.catch(() => undefined);
+    let drawn!: () => void;
+    this.partDrawn = new Promise<void>((resolve) => (drawn = resolve));
+    let shown = false;
     try {
       const s = await this.partsService.summary(partIri);
       if (partIri !== this.id()) return;
@@ -139,9 +273,13 @@ export class GraspPlannerComponent {
       const part = await shape;
       part.label = s.label;
       this.part.set(part);
-      this.placeGripper();
+      shown = true;
+      void afterTwoFrames().then(drawn);
     } catch (e) {
       if (partIri === this.id()) this.partError.set(e);
+    } finally {
+      // planning need not wait for a part that will not be drawn
+      if (!shown) drawn();
     }
   }
 
@@ -152,14 +290,25 @@ export class GraspPlannerComponent {
     this.modes.set(null);
     this.planError.set(null);
     this.geometryError.set(null);
-    this.gripperGroup.set(null);
+    this.planned.set(null);
+    this.posePlanError.set(null);
+    this.planNotice.set(null);
+    this.saved.set(null);
+    this.saveError.set(null);
+    this.links.set(null);
+    this.joints.set(null);
+    this.scene.set(null);
+    this.modePoses.set(null);
+    this.poseCache.clear();
     if (!gripperIri) return;
-    // capabilities first, then the matches fill in; the geometry loads alongside
-    void this.planner.gripperGeometry(gripperIri).then((g) => {
+    // capabilities first, then the matches fill in, then the planned poses; the geometry loads alongside
+    void this.planner.gripperLinks(gripperIri).then((links) => {
       if (token !== this.token) return;
-      this.gripperGroup.set(g);
-      this.placeGripper();
+      this.links.set(links);
+      this.scene.set(new GraspScene(links.links));
     }, (e) => token === this.token && this.geometryError.set(e));
+    void this.planner.fingerJoints(gripperIri).then((j) => token === this.token && this.joints.set(j),
+      (e) => token === this.token && this.geometryError.set(e));
     try {
       this.planStep.set('Loading the gripper\'s capabilities');
       const info = await this.planner.gripper(gripperIri);
@@ -168,6 +317,7 @@ export class GraspPlannerComponent {
       const modes = await this.planner.plan(partIri, gripperIri, (s) => token === this.token && this.planStep.set(s));
       if (token !== this.token) return;
       this.modes.set(modes);
+      await this.loadPlan(partIri, gripperIri, token, modes, false);
     } catch (e) {
       if (token === this.token) this.planError.set(e);
     } finally {
@@ -175,28 +325,90 @@ export class GraspPlannerComponent {
     }
   }
 
-  /** Puts the gripper beside the part (+x), bottoms and centres aligned. */
-  private placeGripper(): void {
-    const part = this.part(), gripper = this.gripperGroup();
-    if (!part || !gripper) return;
-    gripper.position.set(0, 0, 0);
-    gripper.updateMatrixWorld(true);
-    const pb = new Box3().setFromObject(part), gb = new Box3().setFromObject(gripper);
-    if (pb.isEmpty() || gb.isEmpty()) return;
-    const ps = pb.getSize(new Vector3()), gc = gb.getCenter(new Vector3()), pc = pb.getCenter(new Vector3());
-    const gap = Math.max(ps.x, ps.y, ps.z) * 0.4 + 10;
-    gripper.position.set(pb.max.x + gap - gb.min.x, pc.y - gc.y, pc.z - gc.z);
-    gripper.updateMatrixWorld(true);
-    this.layout.update((n) => n + 1);
+  /**
+   * The stored plan of the pair (modes.rq) and the saved grasp; plan.ru when there is none or
+   * it no longer fits the matches (a noGrasp change drops it: the part is planned again).
+   */
+  private async loadPlan(partIri: string, gripperIri: string, token: number, modes: GraspMode[], force: boolean): Promise<void> {
+    if (!modes.length) {
+      this.planned.set(new Map());
+      return;
+    }
+    this.posePlanError.set(null);
+    try {
+      this.planStep.set('Loading the planned grasp poses');
+      let [stored, saved] = await Promise.all([this.planner.storedPlan(partIri, gripperIri), this.planner.savedGrasp(partIri, gripperIri)]);
+      if (token !== this.token) return;
+      if (force || !planIsCurrent(modes, stored)) {
+        if (stored.size && !force) this.planNotice.set('The stored poses were planned before the part\'s conditions or noGrasp faces changed; they were planned again.');
+        await this.partDrawn;
+        if (token !== this.token) return;
+        this.planning.set(true);
+        this.planStep.set('Planning grasp poses: sampling, collision checks against the part and the table, scoring (a few seconds)');
+        try {
+          performance.mark('planner-plan-start');
+          await this.planner.planPoses(partIri, gripperIri);
+          performance.mark('planner-plan-end');
+        } finally {
+          if (token === this.token) this.planning.set(false);
+        }
+        if (token !== this.token) return;
+        this.poseCache.clear();
+        this.modePoses.set(null);
+        this.planStep.set('Loading the planned grasp poses');
+        [stored, saved] = await Promise.all([this.planner.storedPlan(partIri, gripperIri), this.planner.savedGrasp(partIri, gripperIri)]);
+        if (token !== this.token) return;
+      }
+      this.saved.set(saved);
+      this.planned.set(stored);
+    } catch (e) {
+      if (token === this.token) {
+        this.posePlanError.set(e);
+        this.planned.set(new Map());
+      }
+    }
+  }
+
+  /** "Plan again": plan.ru for the pair, replacing its stored poses (the saved grasp stays). */
+  protected async replan(): Promise<void> {
+    const modes = this.modes(), gripperIri = this.gripper();
+    if (!modes || !gripperIri || this.planStep()) return;
+    const token = this.token;
+    this.planNotice.set(null);
+    try {
+      await this.loadPlan(this.id(), gripperIri, token, modes, true);
+    } finally {
+      if (token === this.token) this.planStep.set(null);
+    }
+  }
+
+  private poseToken = 0;
+  private async loadPoses(plan: PlannedMode | undefined): Promise<void> {
+    const token = ++this.poseToken;
+    this.posesError.set(null);
+    if (!plan || !plan.valid || plan.poseCount === 0) return;
+    if (this.modePoses()?.mode === plan.iri) return;
+    let loading = this.poseCache.get(plan.iri);
+    if (!loading) {
+      loading = this.planner.poses(plan.iri);
+      this.poseCache.set(plan.iri, loading);
+      loading.catch(() => this.poseCache.delete(plan.iri));
+    }
+    try {
+      const loaded = await loading;
+      if (token === this.poseToken) this.modePoses.set({ mode: plan.iri, ...loaded });
+    } catch (e) {
+      if (token === this.poseToken) this.posesError.set(e);
+    }
   }
 
   /** Each choice is a history entry: Back undoes it, a deep link restores it. */
-  private setQuery(params: Record<string, string | null>): void {
-    void this.router.navigate([], { queryParams: params, queryParamsHandling: 'merge' });
+  private setQuery(params: Record<string, string | null>, replaceUrl = false): void {
+    void this.router.navigate([], { queryParams: params, queryParamsHandling: 'merge', replaceUrl });
   }
 
   protected chooseGripper(iri: string): void {
-    this.setQuery({ gripper: iri || null, match: null });
+    this.setQuery({ gripper: iri || null, match: null, pose: null });
   }
 
   protected setView(view: 'category' | 'score'): void {
@@ -208,7 +420,44 @@ export class GraspPlannerComponent {
   }
 
   protected select(m: GraspMode): void {
-    this.setQuery({ match: m.key });
+    this.setQuery({ match: m.key, pose: null });
+  }
+
+  /** Next / previous pose: in the URL (a reload or link shows the same pose), without a history entry per step. */
+  protected stepPose(delta: number): void {
+    const poses = this.poses(), m = this.selected();
+    if (!poses?.length || !m) return;
+    const next = poses[Math.min(poses.length - 1, Math.max(0, this.poseIndex() + delta))];
+    this.setQuery({ match: m.key, pose: String(next.rank) }, true);
+  }
+
+  protected async saveGrasp(): Promise<void> {
+    const pose = this.currentPose(), gripperIri = this.gripper(), m = this.selected();
+    if (!pose || !gripperIri || !m || this.busy()) return;
+    await this.changeSaved('saving', () => this.planner.saveGrasp(this.id(), gripperIri, pose.iri));
+    // the URL names the saved pose too: a reload shows it even before the saved grasp is read
+    if (!this.saveError()) this.setQuery({ match: m.key, pose: String(pose.rank) }, true);
+  }
+
+  protected async clearGrasp(): Promise<void> {
+    const gripperIri = this.gripper();
+    if (!gripperIri || this.busy()) return;
+    await this.changeSaved('clearing', () => this.planner.clearGrasp(this.id(), gripperIri));
+  }
+
+  private async changeSaved(what: 'saving' | 'clearing', change: () => Promise<void>): Promise<void> {
+    const token = this.token, gripperIri = this.gripper()!;
+    this.busy.set(what);
+    this.saveError.set(null);
+    try {
+      await change();
+      const saved = await this.planner.savedGrasp(this.id(), gripperIri);
+      if (token === this.token) this.saved.set(saved);
+    } catch (e) {
+      if (token === this.token) this.saveError.set(e);
+    } finally {
+      this.busy.set(null);
+    }
   }
 
   protected capTitle(iri: string): string {
@@ -220,8 +469,12 @@ export class GraspPlannerComponent {
     return [...cap.fingers].map(([finger, faces]) => `${localName(finger).replace(/^.*_/, '')}: ${faces.map(faceName).join(', ')}`).join(' · ');
   }
 
-  protected capOf(m: GraspMode): Capability | undefined {
-    return this.gripperInfo()?.capabilities.find((c) => c.iri === m.capability);
+  protected capOf(m: GraspMode | null): Capability | undefined {
+    return m ? this.gripperInfo()?.capabilities.find((c) => c.iri === m.capability) : undefined;
+  }
+
+  protected planOf(m: GraspMode): PlannedMode | undefined {
+    return this.planned()?.get(m.key);
   }
 
   protected score(m: GraspMode): string {

@@ -1,14 +1,18 @@
 import { Injectable, inject } from '@angular/core';
-import { Group, Matrix4 } from 'three';
 import { BrepObject } from '../brep/brep-owl-loader';
 import { BrepService } from '../brep/brep.service';
 import { parseConditions } from '../shared/conditions';
 import { KnowledgeBase } from '../sparql/knowledge-base.service';
 import { QueryFiles } from '../sparql/query-files.service';
-import { Binding, appendValues, iri, num, replaceSlot, str } from '../sparql/sparql-text';
+import { Binding, appendValues, fillValues, iri, num, replaceSlot, restrictRows, row, str } from '../sparql/sparql-text';
 import {
   GraspMode, GripperInfo, MatchDraft, attachConditions, collectScores, groupMatches, parseGripper, rankModes, scoreRequests,
 } from './planning';
+import { linkName } from './pose-words';
+import {
+  GraspPose, GripperJoints, IDENTITY, Mat4, PlannedMode, SavedGrasp, ScoreTerm, groupPoses, groupScoreTerms, matrixOf, parseFingerJoints,
+  parsePlannedModes, parseSavedGrasp,
+} from './poses';
 
 export interface GripperSummary {
   iri: string;
@@ -60,49 +64,94 @@ export class GraspPlannerService {
   }
 
   /**
-   * The gripper's geometry: planning/gripper-parts.rq gives the kinematic chain; each node's
-   * world matrix is the product of its ancestors' (row-major a11…a44, translation a14 a24 a34);
-   * nodes with a shape are loaded with the BrepOwlLoader (the node IRI as ?object).
+   * The gripper's links with a shape (each loaded with the BrepOwlLoader, the link IRI as ?object,
+   * in its shape's own coordinates: poses.rq places them) and every node's transformation relative
+   * to its parent (planning/gripper-parts.rq; needed to turn the finger joints' axes).
    */
-  async gripperGeometry(gripperIri: string): Promise<Group> {
+  async gripperLinks(gripperIri: string): Promise<GripperLinks> {
     const r = await this.kb.query(appendValues(await this.files.get('planning/gripper-parts.rq'), '?gripper', [iri(gripperIri)]),
       'Loading the gripper geometry');
-    const nodes = new Map<string, { parent?: string; matrix: Matrix4; shape: boolean }>();
+    const own = new Map<string, Mat4>();
+    const parent = new Map<string, string>();
+    const shaped = new Set<string>();
     for (const b of r.results.bindings) {
       const node = str(b, 'node')!;
-      const existing = nodes.get(node);
-      if (existing) {
-        existing.shape ||= !!str(b, 'shape');
-        continue;
-      }
-      const m = new Matrix4();
-      const a = (i: number, j: number) => num(b, `a${i}${j}`);
-      if (a(1, 1) !== undefined) {
-        m.set(a(1, 1)!, a(1, 2)!, a(1, 3)!, a(1, 4)!, a(2, 1)!, a(2, 2)!, a(2, 3)!, a(2, 4)!,
-          a(3, 1)!, a(3, 2)!, a(3, 3)!, a(3, 4)!, a(4, 1) ?? 0, a(4, 2) ?? 0, a(4, 3) ?? 0, a(4, 4) ?? 1);
-      }
-      nodes.set(node, { parent: str(b, 'parent'), matrix: m, shape: !!str(b, 'shape') });
+      if (str(b, 'shape')) shaped.add(node);
+      const p = str(b, 'parent');
+      if (p && !parent.has(node)) parent.set(node, p);
+      if (!own.has(node)) own.set(node, matrixOf(b, 'a') ?? IDENTITY);
     }
-    const world = new Map<string, Matrix4>();
-    const worldOf = (node: string, seen = new Set<string>()): Matrix4 => {
-      const cached = world.get(node);
-      if (cached) return cached;
-      const n = nodes.get(node);
-      if (!n || seen.has(node)) return new Matrix4();
+    // the links below the gripper's root frame (the chain above it, workcell to flange, is not drawn)
+    const isBelow = (node: string, seen = new Set<string>()): boolean => {
+      const p = parent.get(node);
+      if (!p || seen.has(node)) return false;
       seen.add(node);
-      const m = n.parent ? worldOf(n.parent, seen).clone().multiply(n.matrix) : n.matrix.clone();
-      world.set(node, m);
-      return m;
+      return p === gripperIri || isBelow(p, seen);
     };
-    const group = new Group();
-    group.name = 'gripper';
-    const shaped = [...nodes].filter(([, n]) => n.shape).map(([node]) => node);
-    const objects: BrepObject[] = await Promise.all(shaped.map((node) => this.brep.load(node)));
+    const below = [...shaped].filter((node) => isBelow(node)).sort();
+    const objects: BrepObject[] = await Promise.all(below.map((node) => this.brep.load(node)));
+    const links = new Map<string, BrepObject>();
     objects.forEach((o, i) => {
-      o.matrixAutoUpdate = false;
-      o.matrix.copy(worldOf(shaped[i]));
-      group.add(o);
+      o.label = `gripper, ${linkName(below[i])}`;
+      links.set(below[i], o);
     });
-    return group;
+    return { links, own };
   }
+
+  /** planning/modes.rq: what is stored for the pair (empty: never planned, or dropped since). */
+  async storedPlan(partIri: string, gripperIri: string): Promise<Map<string, PlannedMode>> {
+    const r = await this.kb.query(appendValues(await this.files.get('planning/modes.rq'), '(?object ?gripper)', [pair(partIri, gripperIri)]),
+      'Loading the planned grasp modes');
+    return parsePlannedModes(r.results.bindings);
+  }
+
+  /** planning/plan.ru for the pair: samples, collision-checks, scores and stores the poses (replaces an earlier plan). */
+  async planPoses(partIri: string, gripperIri: string): Promise<void> {
+    await this.kb.update(restrictRows(await this.files.get('planning/plan.ru'), '(?object ?gripper)', [pair(partIri, gripperIri)]),
+      'Planning grasp poses');
+  }
+
+  /** planning/poses.rq and score-terms.rq for one mode. */
+  async poses(modeIri: string): Promise<{ poses: GraspPose[]; terms: Map<string, ScoreTerm[]> }> {
+    const [poses, terms] = await Promise.all([
+      this.files.get('planning/poses.rq').then((q) => this.kb.query(appendValues(q, '?mode', [iri(modeIri)]), 'Loading the grasp poses')),
+      this.files.get('planning/score-terms.rq').then((q) => this.kb.query(appendValues(q, '?mode', [iri(modeIri)]), 'Loading the score terms')),
+    ]);
+    return { poses: groupPoses(poses.results.bindings), terms: groupScoreTerms(terms.results.bindings) };
+  }
+
+  /** planning/finger-joints.rq: how the fingers move (to draw the pre-grasp opening). */
+  async fingerJoints(gripperIri: string): Promise<GripperJoints> {
+    const r = await this.kb.query(appendValues(await this.files.get('planning/finger-joints.rq'), '?gripper', [iri(gripperIri)]),
+      'Loading the finger joints');
+    return parseFingerJoints(r.results.bindings);
+  }
+
+  /** planning/selected-grasp.rq: the operator's saved grasp of the pair, if its pose is stored. */
+  async savedGrasp(partIri: string, gripperIri: string): Promise<SavedGrasp | null> {
+    const r = await this.kb.query(appendValues(await this.files.get('planning/selected-grasp.rq'), '(?object ?gripper)',
+      [pair(partIri, gripperIri)]), 'Loading the saved grasp');
+    return parseSavedGrasp(r.results.bindings);
+  }
+
+  /** planning/save-grasp.ru: this pose is the pair's grasp (replaces an earlier choice); robot programs get it first. */
+  async saveGrasp(partIri: string, gripperIri: string, poseIri: string): Promise<void> {
+    await this.kb.update(fillValues(await this.files.get('planning/save-grasp.ru'), '(?object ?gripper ?pose)',
+      [row(iri(partIri), iri(gripperIri), iri(poseIri))]), 'Saving the grasp');
+  }
+
+  /** planning/clear-grasp.ru: the pair has no saved grasp any more. */
+  async clearGrasp(partIri: string, gripperIri: string): Promise<void> {
+    await this.kb.update(fillValues(await this.files.get('planning/clear-grasp.ru'), '(?object ?gripper)', [pair(partIri, gripperIri)]),
+      'Clearing the saved grasp');
+  }
+}
+
+const pair = (partIri: string, gripperIri: string) => row(iri(partIri), iri(gripperIri));
+
+export interface GripperLinks {
+  /** link IRI → its shape */
+  links: Map<string, BrepObject>;
+  /** node IRI → its transformation relative to its parent (gripper-parts.rq) */
+  own: Map<string, Mat4>;
 }

@@ -300,13 +300,18 @@ export class PartViewerComponent implements OnDestroy {
     return out;
   }
 
-  /** True when no focused face can be seen: each one faces away or lies behind another face (x-ray shows all). */
+  /**
+   * True when no focused face can be seen: each one faces away or lies behind another face of its
+   * own object (x-ray shows all). Other objects do not count: a gripper holding the part covers
+   * the faces it grips, and turning the view would not uncover them.
+   */
   private focusOutOfSight(): boolean {
     const frames = this.focusFrames();
     if (!frames.length || this.xray()) return false;
     const eye = this.camera.position;
-    const meshes = this.pickableMeshes();
     return !frames.some((f) => {
+      const meshes = [f.object.mesh];
+      if (!f.object.mesh.geometry.boundsTree) f.object.mesh.geometry.computeBoundsTree({ indirect: true });
       const toEye = eye.clone().sub(f.center);
       if (toEye.dot(f.normal) <= 0) return false; // seen from behind (the view shows both sides, but this is the inside)
       const distance = toEye.length();

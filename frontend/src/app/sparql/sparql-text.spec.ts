@@ -1,7 +1,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { appendValues, fillValues, iri, replaceIri, replaceSlot, restrict } from './sparql-text';
+import { appendValues, fillValues, iri, replaceIri, replaceSlot, restrict, restrictRows } from './sparql-text';
 
 const sparql = (p: string) => readFileSync(join(__dirname, '../../../../sparql', p), 'utf8');
 const O = 'http://kb.local/rest/kb/bd-thesis-dev.owl#CubeBlock';
@@ -11,6 +11,16 @@ describe('VALUES helpers on the real sparql/ files', () => {
     const text = restrict(sparql('annotation/10-planar-faces.ru'), 'object', [O]);
     expect(text).not.toMatch(/^[ \t]*#@restrict/m);
     expect(text.split(`VALUES ?object { <${O}> }`).length - 1).toBe(3); // both sides of the pair join, the single faces
+  });
+  it('restricts every #@restrict (?object ?gripper) line of plan.ru with rows, not the header comment', () => {
+    const G = 'http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox';
+    const text = restrictRows(sparql('planning/plan.ru'), '(?object ?gripper)', [`(<${O}> <${G}>)`]);
+    expect(text).not.toMatch(/^[ \t]*#@restrict/m);
+    // 10 marker lines in the seven operations (counted in the file); the comment naming the marker stays
+    expect(text.split(`VALUES (?object ?gripper) { (<${O}> <${G}>) }`).length - 1).toBe(10);
+    expect(text).toContain('`#@restrict (?object ?gripper)` line');
+    expect(restrictRows('  #@restrict (?a ?b)\n', '(?a ?b)', ['(<x> <y>)', '(<z> <w>)'])).toBe('  VALUES (?a ?b) { (<x> <y>) (<z> <w>) }\n');
+    expect(() => restrictRows('SELECT * {}', '(?object ?gripper)', ['(<x> <y>)'])).toThrow();
   });
   it('fills every empty VALUES block of delete.ru and both of no-grasp.ru', () => {
     const del = fillValues(sparql('parts/delete.ru'), '?object', [iri(O)]);

@@ -30,6 +30,14 @@ export function restrict(text: string, variable: string, iris: string[]): string
   return text.replace(marker, (_m, indent: string) => indent + values);
 }
 
+/** Inserts `VALUES (?a ?b) { rows }` on every `#@restrict (?a ?b)` line (rows already in SPARQL syntax, e.g. `(<o> <g>)`). */
+export function restrictRows(text: string, variables: string, rows: string[]): string {
+  const escaped = variables.replace(/[()?]/g, (c) => '\\' + c).replace(/ +/g, '[ \\t]+');
+  const marker = new RegExp(`^([ \\t]*)#@restrict ${escaped}[ \\t]*$`, 'gm');
+  if (!marker.test(text)) throw new Error(`no "#@restrict ${variables}" line in the update`);
+  return text.replace(marker, (_m, indent: string) => `${indent}VALUES ${variables} { ${rows.join(' ')} }`);
+}
+
 /** Fills every empty `VALUES vars { }` block (vars: `?x` or `(?a ?b)`) with rows. */
 export function fillValues(text: string, vars: string, rows: string[]): string {
   const escaped = vars.replace(/[()?]/g, (c) => '\\' + c).replace(/ +/g, '\\s+');

@@ -1,0 +1,151 @@
+// Issue 9 §5: the Grasp Planner draws the gripper on the part at a planned pose, steps through
+// a match's poses, saves one, and shows the saved grasp when it opens again; a match that is
+// valid but not executable says why. Each test makes its own part.
+import { Page, expect, test } from '@playwright/test';
+import { expectAccessible } from './a11y';
+import { gripperStats } from './pixels';
+import { SCHUNK, addBox, annotate, boxFaces, deletePart, planned, setNoGrasp } from './store';
+import { rendered } from './view';
+
+const base = () => process.env['E2E_BASE_URL']!;
+const planner = (iri: string, query = '') => `${base()}/parts/${encodeURIComponent(iri)}/plan?gripper=${encodeURIComponent(SCHUNK)}${query}`;
+const shots = 'test-results/screenshots';
+const match = (page: Page, faces: string) => page.getByTestId('match').filter({ hasText: `Part: ${faces} ·` });
+/** the view after a change: the progress gone, a frame drawn */
+async function settled(page: Page) {
+  await page.waitForFunction(() => !document.querySelector('.progress'), null, { timeout: 90_000 });
+  await rendered(page);
+  await page.waitForTimeout(500);
+}
+
+test('grasp poses: the gripper on the part at its pose, the next pose, save, reload and reopen: the saved grasp is selected', async ({ page }) => {
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  // a 50 mm cube (faces 1 z = 0, 2 z = 50, 3 x = 0, 4 x = 50, 5 y = 0, 6 y = 50), never planned
+  const cube = await addBox('E2EPoseCube', 'E2E pose cube', [50, 50, 50]);
+  await annotate(cube.iri);
+  expect(await planned('modes.rq', cube.iri)).toEqual([]);
+
+  await page.goto(planner(cube.iri));
+  // opening plans it: the x and y pairs can be gripped from above, the z pair has its bottom face on the table
+  await expect(page.getByTestId('plan-status')).toHaveText('2 of 3 valid matches executable: collision-free poses found, ranked first',
+    { timeout: 90_000 });
+  expect(new Set((await planned('modes.rq', cube.iri)).map((m) => m['mode'])).size).toBe(3);
+
+  const yPair = match(page, 'Face 5 + Face 6');
+  await yPair.click();
+  await expect(yPair).toHaveAttribute('aria-pressed', 'true');
+  const card = page.getByTestId('grasp');
+  await expect(card.getByTestId('executable')).toContainText(/✓ Executable: \d+ collision-free poses/);
+  await expect(card.getByTestId('pose-position')).toHaveText(/^Pose 1 of \d+$/);
+  // rank, score and terms in words; the jaw closes on the 50 mm pair and stands 10 mm off each face before the grasp
+  await expect(card.getByTestId('pose-rank')).toHaveText(/^1 of \d+$/);
+  await expect(card.getByTestId('pose-score')).toContainText(/^0\.\d+|^1 /);
+  await expect(card).toContainText('50 mm at the grasp, 70 mm before it');
+  await expect(card).toContainText('40 mm from above');
+  for (const term of ['Pad contact area', 'Approach clearance', 'Jaw centre to centre of mass', 'Jaw to its nearer limit', 'Approach angle']) {
+    await expect(card.getByText(term)).toBeVisible();
+  }
+  await settled(page);
+  // the fingers (blue) on the part, right next to the selected faces (orange)
+  const first = await gripperStats(page);
+  expect(first.orange).toBeGreaterThan(300);
+  expect(first.fingerNearOrange).toBeGreaterThan(200);
+  await page.screenshot({ path: `${shots}/20-planner-pose.png` });
+  await expectAccessible(page, 'the Grasp Planner with the gripper at a pose');
+
+  // the next poses (pose 2 is pose 1 with the fingers swapped; pose 3 tilts the approach): the URL names them, the gripper moves
+  await card.getByTestId('next-pose').click();
+  await expect(card.getByTestId('pose-position')).toHaveText(/^Pose 2 of \d+$/);
+  await card.getByTestId('next-pose').click();
+  await expect(card.getByTestId('pose-position')).toHaveText(/^Pose 3 of \d+$/);
+  await card.getByTestId('previous-pose').click();
+  await expect(card.getByTestId('pose-position')).toHaveText(/^Pose 2 of \d+$/);
+  await card.getByTestId('next-pose').click();
+  await expect(card.getByTestId('pose-position')).toHaveText(/^Pose 3 of \d+$/);
+  await expect(page).toHaveURL(/pose=3/);
+  await expect(card.getByTestId('pose-rank')).toHaveText(/^3 of \d+$/);
+  await settled(page);
+  const second = await gripperStats(page);
+  expect(second.fingerNearOrange).toBeGreaterThan(200);
+  const moved = second.cells.reduce((n, c, i) => n + Math.abs(c - first.cells[i]), 0);
+  expect(moved, 'finger pixels moved between the poses').toBeGreaterThan(200);
+
+  // save: the robot program's query returns it first
+  await card.getByTestId('save-grasp').click();
+  await expect(card.getByTestId('saved-notice')).toHaveText('★ The saved grasp: robot programs get it first.');
+  await expect(yPair.getByTestId('saved-badge')).toBeVisible();
+  const grasps = await planned('grasps.rq', cube.iri);
+  expect(grasps[0]).toMatchObject({ selected: 'true', poseRank: '3' });
+  expect(grasps[0]['condition']).toMatch(/Face5-Face6$/);
+  expect(grasps.filter((g) => g['selected'] === 'true')).toHaveLength(1);
+  await expectAccessible(page, 'the Grasp Planner with a saved grasp');
+
+  // reload: the same pose, saved
+  await page.reload();
+  await expect(page.getByTestId('grasp').getByTestId('saved-notice')).toBeVisible({ timeout: 60_000 });
+  await expect(page.getByTestId('grasp').getByTestId('pose-position')).toHaveText(/^Pose 3 of \d+$/);
+  // opening the planner again without a match in the URL selects the saved grasp (not the best match)
+  await page.goto(planner(cube.iri));
+  await expect(page.getByTestId('grasp').getByTestId('saved-notice')).toBeVisible({ timeout: 60_000 });
+  await expect(match(page, 'Face 5 + Face 6')).toHaveAttribute('aria-pressed', 'true');
+  await expect(page.getByTestId('grasp').getByTestId('pose-position')).toHaveText(/^Pose 3 of \d+$/);
+  await expect(page.getByTestId('grasp')).toContainText('Face 5 + Face 6');
+  await settled(page);
+  expect((await gripperStats(page)).fingerNearOrange).toBeGreaterThan(200);
+
+  // clearing it: grasps.rq has no saved grasp any more
+  await page.getByTestId('grasp').getByTestId('clear-grasp').click();
+  await expect(page.getByTestId('grasp').getByTestId('save-grasp')).toBeEnabled();
+  await expect(page.getByTestId('saved-badge')).toHaveCount(0);
+  expect((await planned('grasps.rq', cube.iri)).some((g) => g['selected'] === 'true')).toBe(false);
+  expect(errors).toEqual([]);
+  await deletePart(cube.iri);
+});
+
+test('a valid match that is not executable says why in words, with the colliding link drawn', async ({ page }) => {
+  const cube = await addBox('E2EPoseBlocked', 'E2E blocked cube', [50, 50, 50]);
+  await annotate(cube.iri);
+  await page.goto(planner(cube.iri, '&view=score'));
+  await expect(page.getByTestId('plan-status')).toContainText('2 of 3 valid matches executable', { timeout: 90_000 });
+  // ranked after the executable ones
+  await expect(page.getByTestId('match').nth(2)).toContainText('Part: Face 1 + Face 2 ·');
+  const zPair = match(page, 'Face 1 + Face 2');
+  await expect(zPair.getByTestId('not-executable-line')).toHaveText(/^✗ not executable: the (left|right) finger hits the table at the pre-grasp opening$/);
+  await zPair.click();
+  const card = page.getByTestId('grasp');
+  const why = card.getByTestId('not-executable');
+  await expect(why).toContainText(/✗ Not executable\. None of the \d+ candidate poses is free of collisions:/);
+  await expect(why.locator('.cause').first()).toHaveText(/^the (left|right) finger hits the table at the pre-grasp opening: \d+ poses, e\.g\. approaching sideways along [−+][xy]$/);
+  await expect(card.getByTestId('pose-reason')).toContainText(/finger in magenta\)\.$/);
+  await expect(card.getByTestId('save-grasp')).toBeDisabled();
+  await expect(page.locator('app-part-viewer .legend')).toContainText(/colliding link \((left|right) finger\)/);
+  await settled(page);
+  expect((await gripperStats(page)).magenta).toBeGreaterThan(50);
+  await page.screenshot({ path: `${shots}/21-planner-not-executable.png` });
+  await expectAccessible(page, 'the Grasp Planner with a match that is not executable');
+  await deletePart(cube.iri);
+});
+
+test('a noGrasp change drops the plan; the planner plans the part again; "Plan again" replans', async ({ page }) => {
+  const cube = await addBox('E2EPoseReplan', 'E2E replanned cube', [50, 50, 50]);
+  await annotate(cube.iri);
+  await page.goto(planner(cube.iri));
+  await expect(page.getByTestId('plan-status')).toContainText('2 of 3 valid matches executable', { timeout: 90_000 });
+  // the Annotator's update: Face 4 (x = 50) must not be touched
+  await setNoGrasp(boxFaces(cube), [cube.face(4)]);
+  expect(await planned('modes.rq', cube.iri)).toEqual([]);
+  await page.goto(planner(cube.iri));
+  await expect(page.getByTestId('status')).toHaveText('2 valid matches (1 invalid)', { timeout: 60_000 });
+  // planned again: the x pair invalid, the y pair executable, the z pair still on the table
+  await expect(page.getByTestId('plan-status')).toHaveText('1 of 2 valid matches executable: collision-free poses found, ranked first',
+    { timeout: 90_000 });
+  expect(new Set((await planned('modes.rq', cube.iri)).map((m) => m['mode'])).size).toBe(3);
+  await expect(page.getByTestId('match').first()).toContainText('Part: Face 5 + Face 6 ·');
+  await page.getByTestId('replan').click();
+  await expect(page.locator('.progress')).toBeVisible();
+  await expect(page.locator('.progress')).toHaveCount(0, { timeout: 90_000 });
+  await expect(page.getByTestId('plan-status')).toContainText('1 of 2 valid matches executable');
+  await expect(page.getByTestId('grasp').getByTestId('pose-position')).toHaveText(/^Pose 1 of \d+$/);
+  await deletePart(cube.iri);
+});

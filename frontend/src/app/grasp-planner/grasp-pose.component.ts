@@ -1,0 +1,50 @@
+import { ChangeDetectionStrategy, Component, computed, input, output } from '@angular/core';
+import { faceLabel, formatNumber, humanize } from '../shared/conditions';
+import { localName } from '../sparql/sparql-text';
+import { GraspMode } from './planning';
+import { approachWords, linkName, notExecutableText, poseReasonText, termText } from './pose-words';
+import { GraspPose, PlannedMode, SavedGrasp, ScoreTerm } from './poses';
+
+/**
+ * The selected match as a grasp: executable or not (and why, in words), its poses one at a
+ * time (rank, score, jaw opening, approach, the score terms), the pre-grasp ghost switch, and
+ * saving the pose as the part's grasp with this gripper.
+ */
+@Component({
+  selector: 'app-grasp-pose',
+  changeDetection: ChangeDetectionStrategy.OnPush,
+  templateUrl: './grasp-pose.component.html',
+  styleUrl: './grasp-pose.component.css',
+})
+export class GraspPoseComponent {
+  readonly mode = input.required<GraspMode>();
+  /** what plan.ru stored for the match (undefined: not planned yet) */
+  readonly plan = input<PlannedMode | undefined>();
+  readonly poses = input<GraspPose[] | null>(null);
+  readonly index = input(-1);
+  readonly terms = input<ScoreTerm[]>([]);
+  readonly saved = input<SavedGrasp | null>(null);
+  readonly busy = input<'saving' | 'clearing' | null>(null);
+  readonly showApproach = input(true);
+  readonly planning = input(false);
+  readonly step = output<number>();
+  readonly save = output<void>();
+  readonly clear = output<void>();
+  readonly approachChange = output<boolean>();
+
+  protected readonly pose = computed(() => this.poses()?.[this.index()] ?? null);
+  protected readonly why = computed(() => {
+    const plan = this.plan();
+    return plan && plan.valid && !plan.executable ? notExecutableText(plan.reasons.join('; ')) : null;
+  });
+  protected readonly isSaved = computed(() => !!this.pose() && this.saved()?.pose === this.pose()!.iri);
+  protected readonly savedElsewhere = computed(() => !!this.saved() && !this.isSaved());
+  protected readonly canSave = computed(() => !!this.pose()?.collisionFree && !!this.plan()?.executable && !this.busy());
+  protected readonly termRows = computed(() => this.terms().map((t) => ({ name: t.name, ...termText(t.name, t.value) })));
+  protected readonly what = computed(() => `${humanize(localName(this.mode().conditionClass))}: ${faceLabel(this.mode().faces)}`);
+
+  protected readonly formatNumber = formatNumber;
+  protected readonly approachWords = approachWords;
+  protected readonly linkName = linkName;
+  protected readonly poseReasonText = poseReasonText;
+}

@@ -1,0 +1,49 @@
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { Box3, Vector3 } from 'three';
+import { describe, expect, it } from 'vitest';
+import { BrepOwlLoader, BrepResults } from '../brep/brep-owl-loader';
+import { GraspScene, tableUnder, toMatrix4 } from './grasp-scene';
+import { Mat4 } from './poses';
+
+const fixture = (name: string): BrepResults =>
+  JSON.parse(readFileSync(join(__dirname, '../../testing/fixtures', `${name}.brep.json`), 'utf8'));
+const loader = new BrepOwlLoader({ query: async () => { throw new Error('offline'); }, update: async () => undefined },
+  { get: async () => '' });
+
+describe('the grasp scene', () => {
+  it('reads the store\'s row-major matrices: a point goes where a11…a34 say', () => {
+    // 90° about z, then 10 mm along x and 5 along z: (1, 0, 0) → (0, 1, 0) + (10, 0, 5)
+    const m: Mat4 = [0, -1, 0, 10, 1, 0, 0, 0, 0, 0, 1, 5, 0, 0, 0, 1];
+    expect(new Vector3(1, 0, 0).applyMatrix4(toMatrix4(m)).toArray()).toEqual([10, 1, 5]);
+    expect(toMatrix4(m).elements.slice(12, 15)).toEqual([10, 0, 5]); // three keeps columns: the translation last
+  });
+
+  it('puts the 50 mm cube on a table at its lowest point, with room around it', () => {
+    const cube = loader.parse(fixture('CubeBlock'));
+    const table = tableUnder(cube);
+    const box = new Box3().setFromObject(table);
+    expect(box.min.z).toBeCloseTo(-0.2, 9);
+    expect(box.max.z).toBeCloseTo(-0.2, 9);
+    // 0.8 x 50 + 30 = 70 mm either side of the centre (25, 25)
+    expect(box.min.x).toBeCloseTo(25 - 70, 9);
+    expect(box.max.y).toBeCloseTo(25 + 70, 9);
+  });
+
+  it('places each link and its pre-grasp ghost; a link without a placement is hidden', () => {
+    const a = loader.parse(fixture('CubeBlock')), b = loader.parse(fixture('CubeBlock'));
+    const scene = new GraspScene(new Map([['urn:a', a], ['urn:b', b]]));
+    const shift = (z: number): Mat4 => [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, z, 0, 0, 0, 1];
+    scene.place(new Map([['urn:a', shift(100)]]), new Map([['urn:a', shift(140)]]));
+    scene.gripper.updateMatrixWorld(true);
+    scene.ghost.updateMatrixWorld(true);
+    expect(a.visible).toBe(true);
+    expect(b.visible).toBe(false);
+    expect(new Box3().setFromObject(a).min.z).toBe(100);
+    const ghosts = scene.ghost.children;
+    expect(ghosts.map((g) => g.visible)).toEqual([true, false]);
+    expect(new Box3().setFromObject(ghosts[0]).min.z).toBe(140);
+    // the ghost draws the link's own geometry, not a copy
+    expect((ghosts[0].children[0] as unknown as { geometry: unknown }).geometry).toBe(a.mesh.geometry);
+  });
+});

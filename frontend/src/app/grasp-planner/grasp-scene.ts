@@ -1,0 +1,83 @@
+// What the Grasp Planner adds to the part in the 3D view: the gripper's links at a grasp pose,
+// a see-through copy of them at the pre-grasp pose (the approach), and the table the part
+// stands on (its lowest point, +z up: where the planner put it). Object frame, millimetres.
+import {
+  BufferGeometry, DoubleSide, Group, LineBasicMaterial, LineSegments, Matrix4, Mesh, MeshBasicMaterial, Object3D, PlaneGeometry,
+} from 'three';
+import { BrepObject } from '../brep/brep-owl-loader';
+import { Mat4 } from './poses';
+
+export const GHOST_COLOR = '#5b7fc7';
+export const TABLE_COLOR = '#dfe4ea';
+
+/** A row-major 4×4 (the store's a11 … a44) as a three.js matrix (Matrix4.set takes rows). */
+export function toMatrix4(m: Mat4): Matrix4 {
+  return new Matrix4().set(m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8], m[9], m[10], m[11], m[12], m[13], m[14], m[15]);
+}
+
+function place(o: Object3D, m: Mat4): void {
+  o.matrixAutoUpdate = false;
+  o.matrix.copy(toMatrix4(m));
+  o.matrixWorldNeedsUpdate = true;
+}
+
+/** The gripper's links (each a BrepObject in its own shape's coordinates) placed at a pose, and their pre-grasp ghost. */
+export class GraspScene {
+  /** the links at the grasp: faces to hover and paint */
+  readonly gripper = new Group();
+  /** the links at the pre-grasp pose, see-through and not pickable; shares the links' geometry */
+  readonly ghost = new Group();
+  private readonly ghosts = new Map<string, Object3D>();
+  private static readonly ghostFaces = new MeshBasicMaterial({ color: GHOST_COLOR, transparent: true, opacity: 0.22, depthWrite: false, side: DoubleSide });
+  private static readonly ghostEdges = new LineBasicMaterial({ color: GHOST_COLOR, transparent: true, opacity: 0.7 });
+
+  constructor(readonly links: ReadonlyMap<string, BrepObject>) {
+    this.gripper.name = 'gripper at the grasp';
+    this.ghost.name = 'gripper at the pre-grasp pose';
+    for (const [iri, link] of links) {
+      this.gripper.add(link);
+      const copy = new Group();
+      copy.name = `${link.name} (pre-grasp)`;
+      const faces = new Mesh(link.mesh.geometry, GraspScene.ghostFaces);
+      faces.raycast = () => undefined;
+      const edges = new LineSegments(link.edges.geometry, GraspScene.ghostEdges);
+      edges.raycast = () => undefined;
+      copy.add(faces, edges);
+      this.ghosts.set(iri, copy);
+      this.ghost.add(copy);
+    }
+  }
+
+  /** Puts each link where `grasp` says, and its ghost where `preGrasp` says; links without a placement are hidden. */
+  place(grasp: ReadonlyMap<string, Mat4>, preGrasp: ReadonlyMap<string, Mat4> | null): void {
+    for (const [iri, link] of this.links) {
+      const m = grasp.get(iri);
+      link.visible = !!m;
+      if (m) place(link, m);
+      const ghost = this.ghosts.get(iri)!;
+      const g = preGrasp?.get(iri);
+      ghost.visible = !!g;
+      if (g) place(ghost, g);
+    }
+  }
+}
+
+/**
+ * The table under a part: a square in the plane of the part's lowest point (a hair below it, so
+ * the part's bottom face wins the depth test), around the part with room for the fingers.
+ */
+export function tableUnder(part: BrepObject): Mesh {
+  const geometry: BufferGeometry = part.mesh.geometry;
+  if (!geometry.boundingBox) geometry.computeBoundingBox();
+  const box = geometry.boundingBox!;
+  const half = Math.max(box.max.x - box.min.x, box.max.y - box.min.y) * 0.8 + 30;
+  const table = new Mesh(new PlaneGeometry(2 * half, 2 * half),
+    // see-through a little: a link that goes below the table (the planner's "hits the table") shows under it
+    new MeshBasicMaterial({ color: TABLE_COLOR, side: DoubleSide, transparent: true, opacity: 0.75, depthWrite: false,
+      polygonOffset: true, polygonOffsetFactor: 4, polygonOffsetUnits: 4 }));
+  table.name = 'table';
+  table.position.set((box.min.x + box.max.x) / 2, (box.min.y + box.max.y) / 2, box.min.z - 0.2);
+  table.raycast = () => undefined;
+  table.updateMatrix();
+  return table;
+}

@@ -1,0 +1,97 @@
+// The planner's results in an operator's words: link names, approach directions, why a mode
+// or pose is not executable, and the score terms with their units (sparql/README.md,
+// "What the planner does", names the terms and the reason texts this reads).
+import { formatNumber, humanize } from '../shared/conditions';
+import { localName } from '../sparql/sparql-text';
+import { Vec3 } from './poses';
+
+/** "SchunkWSG50-110Gearbox_FingerLeft" → "left finger", "…_Body" → "body", "…_SuctionCup" → "suction cup". */
+export function linkName(iriOrLocalName: string): string {
+  const name = localName(iriOrLocalName);
+  const part = name.includes('_') ? name.slice(name.lastIndexOf('_') + 1) : name;
+  const finger = /^Finger(\w+)$/.exec(part);
+  if (finger) return `${humanize(finger[1]).toLowerCase()} finger`;
+  return humanize(part).toLowerCase();
+}
+
+const AXES = ['x', 'y', 'z'];
+
+/** A coordinate triple with at most two decimals and a real minus sign: "(0, −0.92, −0.38)". */
+export function vectorText(v: Vec3): string {
+  return `(${v.map((c) => formatNumber(c).replace('-', '−')).join(', ')})`;
+}
+
+/** How the gripper comes in, moving along v (object frame, +z up): "from above", "sideways along −y", "along (0, −0.92, −0.38)". */
+export function approachWords(v: Vec3): string {
+  const length = Math.hypot(...v) || 1;
+  const u = v.map((c) => c / length);
+  if (u[2] < -0.999) return 'from above';
+  if (u[2] > 0.999) return 'from below';
+  const axis = u.findIndex((c) => Math.abs(c) > 0.999);
+  if (axis >= 0) return `sideways along ${u[axis] < 0 ? '−' : '+'}${AXES[axis]}`;
+  if (Math.abs(u[2]) < 1e-3) return `sideways along ${vectorText(u as Vec3)}`;
+  return `${u[2] < 0 ? 'from above' : 'from below'} at an angle, along ${vectorText(u as Vec3)}`;
+}
+
+const TRIPLE = /\((-?\d+(?:\.\d+)?(?:E-?\d+)?), (-?\d+(?:\.\d+)?(?:E-?\d+)?), (-?\d+(?:\.\d+)?(?:E-?\d+)?)\)/g;
+
+/** One cause of the store's words: link names and directions in words, numbers rounded. */
+function causeText(text: string): string {
+  return text
+    .replace(/^([\w.-]+) hits the (part|table)/, (_m, link: string, what: string) => `the ${linkName(link)} hits the ${what}`)
+    .replace(/approaching along /g, 'approaching ')
+    .replace(TRIPLE, (_m, x: string, y: string, z: string) => approachWords([Number(x), Number(y), Number(z)]))
+    .replace(/(\d+\.\d{3,})( mm)/g, (_m, n: string, unit: string) => formatNumber(Number(n)) + unit);
+}
+
+/**
+ * Why a mode is not executable (the store's `grasp:reason`): a summary and one line per cause.
+ * "no collision-free pose among 288 candidates; X_FingerLeft hits the table at the pre-grasp
+ * opening (144 poses, e.g. approaching along (0.000, -1.000, 0.000)); …" becomes "None of the 288
+ * candidate poses is free of collisions:" and "the left finger hits the table at the pre-grasp
+ * opening: 144 poses, e.g. approaching sideways along −y".
+ */
+export function notExecutableText(reason: string): { summary: string; causes: string[] } {
+  const parts = reason.split('; ').filter((p) => p.trim());
+  const head = /^no collision-free pose among (\d+) candidates$/.exec(parts[0] ?? '');
+  const causes = (head ? parts.slice(1) : parts).map((p) => causeText(p.replace(/ \((\d+) poses?(?:, e\.g\. (.*))?\)$/,
+    (_m, n: string, example?: string) => `: ${n} pose${n === '1' ? '' : 's'}${example ? `, e.g. ${example}` : ''}`)));
+  const summary = head
+    ? `None of the ${head[1]} candidate poses is free of collisions${causes.length ? ':' : '.'}`
+    : 'No pose of this match can be sampled:';
+  return { summary, causes };
+}
+
+/** Why one pose collides (`grasp:reason` of a pose): "the left finger hits the table at the pre-grasp opening, approaching sideways along −y". */
+export function poseReasonText(reason: string): string {
+  return causeText(reason).replace(/ approaching /, ', approaching ');
+}
+
+/** A score term (score-terms.rq: name, raw value) as a label and a value with its unit. */
+export function termText(name: string, value: number): { label: string; value: string } {
+  switch (name) {
+    case 'centreOfMassDistance':
+      return { label: 'Jaw centre to centre of mass', value: `${formatNumber(value, 1)} mm` };
+    case 'padContactArea':
+      return { label: 'Pad contact area', value: `${formatNumber(value, 0)} mm²` };
+    case 'padContactLength':
+      return { label: 'Pad contact length', value: `${formatNumber(value, 1)} mm` };
+    case 'suctionCoverage':
+      return { label: 'Cup on the face', value: `${formatNumber(value * 100, 0)} %` };
+    case 'approachClearance':
+      // capped at 10 mm by the planner: more is as good
+      return { label: 'Approach clearance', value: value >= 10 ? '10 mm or more' : `${formatNumber(value, 1)} mm` };
+    case 'approachAngle':
+      return { label: 'Approach angle (0° = from above)', value: `${formatNumber((value * 180) / Math.PI, 0)}°` };
+    case 'jawOpeningMargin':
+      return { label: 'Jaw to its nearer limit', value: `${formatNumber(value, 1)} mm` };
+    default:
+      return { label: humanize(name), value: formatNumber(value) };
+  }
+}
+
+/** The main cause in a few words, for a list entry: "the left finger hits the table at the pre-grasp opening". */
+export function mainCause(reason: string): string {
+  const { summary, causes } = notExecutableText(reason);
+  return (causes[0] ?? summary).replace(/: \d+ poses?(, e\.g\. .*)?$/, '');
+}
