@@ -301,14 +301,25 @@ export class GraspPlannerComponent {
     this.modePoses.set(null);
     this.poseCache.clear();
     if (!gripperIri) return;
-    // capabilities first, then the matches fill in, then the planned poses; the geometry loads alongside
-    void this.planner.gripperLinks(gripperIri).then((links) => {
+    // capabilities first, then the matches fill in, then the planned poses (asked for at once: usually
+    // they are stored); the gripper's shapes load once the part is drawn, so they do not delay its first frame
+    const stored = this.readPlan(partIri, gripperIri);
+    stored.catch(() => undefined);
+    // the poses of the saved or best mode, while the matches are still computed
+    void Promise.all([stored, this.partDrawn]).then(([[plan, saved]]) => {
+      const first = saved?.mode ?? [...plan.values()].find((m) => m.rank === 1 && m.valid && m.poseCount > 0)?.iri;
+      if (first && token === this.token) this.posesOf(first).catch(() => undefined);
+    }, () => undefined);
+    void this.partDrawn.then(() => {
       if (token !== this.token) return;
-      this.links.set(links);
-      this.scene.set(new GraspScene(links.links));
-    }, (e) => token === this.token && this.geometryError.set(e));
-    void this.planner.fingerJoints(gripperIri).then((j) => token === this.token && this.joints.set(j),
-      (e) => token === this.token && this.geometryError.set(e));
+      void this.planner.gripperLinks(gripperIri).then((links) => {
+        if (token !== this.token) return;
+        this.links.set(links);
+        this.scene.set(new GraspScene(links.links));
+      }, (e) => token === this.token && this.geometryError.set(e));
+      void this.planner.fingerJoints(gripperIri).then((j) => token === this.token && this.joints.set(j),
+        (e) => token === this.token && this.geometryError.set(e));
+    });
     try {
       this.planStep.set('Loading the gripper\'s capabilities');
       const info = await this.planner.gripper(gripperIri);
@@ -317,7 +328,7 @@ export class GraspPlannerComponent {
       const modes = await this.planner.plan(partIri, gripperIri, (s) => token === this.token && this.planStep.set(s));
       if (token !== this.token) return;
       this.modes.set(modes);
-      await this.loadPlan(partIri, gripperIri, token, modes, false);
+      await this.loadPlan(partIri, gripperIri, token, modes, false, stored);
     } catch (e) {
       if (token === this.token) this.planError.set(e);
     } finally {
@@ -329,7 +340,8 @@ export class GraspPlannerComponent {
    * The stored plan of the pair (modes.rq) and the saved grasp; plan.ru when there is none or
    * it no longer fits the matches (a noGrasp change drops it: the part is planned again).
    */
-  private async loadPlan(partIri: string, gripperIri: string, token: number, modes: GraspMode[], force: boolean): Promise<void> {
+  private async loadPlan(partIri: string, gripperIri: string, token: number, modes: GraspMode[], force: boolean,
+    asked?: Promise<[Map<string, PlannedMode>, SavedGrasp | null]>): Promise<void> {
     if (!modes.length) {
       this.planned.set(new Map());
       return;
@@ -337,7 +349,7 @@ export class GraspPlannerComponent {
     this.posePlanError.set(null);
     try {
       this.planStep.set('Loading the planned grasp poses');
-      let [stored, saved] = await Promise.all([this.planner.storedPlan(partIri, gripperIri), this.planner.savedGrasp(partIri, gripperIri)]);
+      let [stored, saved] = await (asked ?? this.readPlan(partIri, gripperIri));
       if (token !== this.token) return;
       if (force || !planIsCurrent(modes, stored)) {
         if (stored.size && !force) this.planNotice.set('The stored poses were planned before the part\'s conditions or noGrasp faces changed; they were planned again.');
@@ -356,7 +368,7 @@ export class GraspPlannerComponent {
         this.poseCache.clear();
         this.modePoses.set(null);
         this.planStep.set('Loading the planned grasp poses');
-        [stored, saved] = await Promise.all([this.planner.storedPlan(partIri, gripperIri), this.planner.savedGrasp(partIri, gripperIri)]);
+        [stored, saved] = await this.readPlan(partIri, gripperIri);
         if (token !== this.token) return;
       }
       this.saved.set(saved);
@@ -367,6 +379,10 @@ export class GraspPlannerComponent {
         this.planned.set(new Map());
       }
     }
+  }
+
+  private readPlan(partIri: string, gripperIri: string): Promise<[Map<string, PlannedMode>, SavedGrasp | null]> {
+    return Promise.all([this.planner.storedPlan(partIri, gripperIri), this.planner.savedGrasp(partIri, gripperIri)]);
   }
 
   /** "Plan again": plan.ru for the pair, replacing its stored poses (the saved grasp stays). */
@@ -388,18 +404,22 @@ export class GraspPlannerComponent {
     this.posesError.set(null);
     if (!plan || !plan.valid || plan.poseCount === 0) return;
     if (this.modePoses()?.mode === plan.iri) return;
-    let loading = this.poseCache.get(plan.iri);
-    if (!loading) {
-      loading = this.planner.poses(plan.iri);
-      this.poseCache.set(plan.iri, loading);
-      loading.catch(() => this.poseCache.delete(plan.iri));
-    }
     try {
-      const loaded = await loading;
+      const loaded = await this.posesOf(plan.iri);
       if (token === this.poseToken) this.modePoses.set({ mode: plan.iri, ...loaded });
     } catch (e) {
       if (token === this.poseToken) this.posesError.set(e);
     }
+  }
+
+  private posesOf(modeIri: string): Promise<Omit<ModePoses, 'mode'>> {
+    let loading = this.poseCache.get(modeIri);
+    if (!loading) {
+      loading = this.planner.poses(modeIri);
+      this.poseCache.set(modeIri, loading);
+      loading.catch(() => this.poseCache.delete(modeIri));
+    }
+    return loading;
   }
 
   /** Each choice is a history entry: Back undoes it, a deep link restores it. */
