@@ -26,6 +26,13 @@ const BODY_COLOR = '#6b7683';
 /** the link that collides, at a pose that is not collision-free */
 export const COLLISION_COLOR = '#c026d3';
 
+/** modes.rq and selected-grasp.rq of the pair; fresh: planned just now */
+interface StoredPlan {
+  plan: Map<string, PlannedMode>;
+  saved: SavedGrasp | null;
+  fresh: boolean;
+}
+
 interface ModePoses {
   mode: string;
   poses: GraspPose[];
@@ -86,7 +93,7 @@ export class GraspPlannerComponent {
   protected readonly busy = signal<'saving' | 'clearing' | null>(null);
   protected readonly saveError = signal<unknown>(null);
   protected readonly partName = computed(() => this.summary()?.label ?? (this.notFound() ? 'Part not found' : '…'));
-  /** the table the part stands on (its lowest point), drawn under it */
+  /** the table the part stands on (its lowest point), drawn under it with the gripper */
   protected readonly table = computed<Mesh | null>(() => {
     const part = this.part();
     return part ? tableUnder(part) : null;
@@ -162,8 +169,11 @@ export class GraspPlannerComponent {
    */
   protected readonly objects = computed<Object3D[]>(() => {
     const part = this.part(), table = this.table(), scene = this.scene(), pose = this.currentPose();
-    const out: Object3D[] = [part, table].filter((o): o is NonNullable<typeof o> => !!o);
-    if (!part || !scene || !pose) return out;
+    if (!part) return [];
+    // the table comes with the gripper: its see-through material is one more shader to compile, which
+    // the part's first frame need not wait for, and the view reframes once, not twice
+    if (!table || !scene || !pose) return [part];
+    const out: Object3D[] = [part, table];
     const ghost = this.showApproach() ? preGraspPlacements(pose, this.joints(), this.links()?.own ?? new Map()) : null;
     scene.place(pose.placements, ghost);
     if (!this.poseShown) {
@@ -210,7 +220,7 @@ export class GraspPlannerComponent {
       if (pose.collidingLink) out.push({ label: `colliding link (${linkName(pose.collidingLink)})`, color: COLLISION_COLOR });
       if (this.showApproach()) out.push({ label: 'gripper before the approach (pre-grasp pose)', color: GHOST_COLOR });
     }
-    if (this.table()) out.push({ label: 'table the part stands on', color: TABLE_COLOR });
+    if (pose) out.push({ label: 'table the part stands on', color: TABLE_COLOR });
     return out;
   });
   protected readonly rangeText = rangeText;
@@ -293,6 +303,7 @@ export class GraspPlannerComponent {
     this.planned.set(null);
     this.posePlanError.set(null);
     this.planNotice.set(null);
+    this.planning.set(false);
     this.saved.set(null);
     this.saveError.set(null);
     this.links.set(null);
@@ -301,12 +312,21 @@ export class GraspPlannerComponent {
     this.modePoses.set(null);
     this.poseCache.clear();
     if (!gripperIri) return;
-    // capabilities first, then the matches fill in, then the planned poses (asked for at once: usually
-    // they are stored); the gripper's shapes load once the part is drawn, so they do not delay its first frame
-    const stored = this.readPlan(partIri, gripperIri);
+    // capabilities first, then the matches fill in, then the planned poses; what the part's first frame
+    // does not need (the stored plan, the gripper's shapes) is asked for once the part is drawn, while
+    // the matches are still computed
+    // the stored plan, once the part is drawn; when there is none (never planned, or dropped by a noGrasp
+    // change) planning starts at once, while the matches are still computed
+    const stored = this.partDrawn.then(async (): Promise<StoredPlan> => {
+      const [plan, saved] = await this.readPlan(partIri, gripperIri);
+      if (plan.size || token !== this.token || !this.summary()?.annotated) return { plan, saved, fresh: false };
+      await this.runPlan(partIri, gripperIri, token);
+      const [again, savedAgain] = await this.readPlan(partIri, gripperIri);
+      return { plan: again, saved: savedAgain, fresh: true };
+    });
     stored.catch(() => undefined);
-    // the poses of the saved or best mode, while the matches are still computed
-    void Promise.all([stored, this.partDrawn]).then(([[plan, saved]]) => {
+    // the poses of the saved or best mode, before the matches are done
+    void stored.then(({ plan, saved }) => {
       const first = saved?.mode ?? [...plan.values()].find((m) => m.rank === 1 && m.valid && m.poseCount > 0)?.iri;
       if (first && token === this.token) this.posesOf(first).catch(() => undefined);
     }, () => undefined);
@@ -341,7 +361,7 @@ export class GraspPlannerComponent {
    * it no longer fits the matches (a noGrasp change drops it: the part is planned again).
    */
   private async loadPlan(partIri: string, gripperIri: string, token: number, modes: GraspMode[], force: boolean,
-    asked?: Promise<[Map<string, PlannedMode>, SavedGrasp | null]>): Promise<void> {
+    asked?: Promise<StoredPlan>): Promise<void> {
     if (!modes.length) {
       this.planned.set(new Map());
       return;
@@ -349,24 +369,14 @@ export class GraspPlannerComponent {
     this.posePlanError.set(null);
     try {
       this.planStep.set('Loading the planned grasp poses');
-      let [stored, saved] = await (asked ?? this.readPlan(partIri, gripperIri));
+      let { plan: stored, saved, fresh } = await (asked ?? this.readPlan(partIri, gripperIri).then(([plan, s]) => ({ plan, saved: s, fresh: false })));
       if (token !== this.token) return;
-      if (force || !planIsCurrent(modes, stored)) {
+      if (force || (!fresh && !planIsCurrent(modes, stored))) {
         if (stored.size && !force) this.planNotice.set('The stored poses were planned before the part\'s conditions or noGrasp faces changed; they were planned again.');
         await this.partDrawn;
         if (token !== this.token) return;
-        this.planning.set(true);
-        this.planStep.set('Planning grasp poses: sampling, collision checks against the part and the table, scoring (a few seconds)');
-        try {
-          performance.mark('planner-plan-start');
-          await this.planner.planPoses(partIri, gripperIri);
-          performance.mark('planner-plan-end');
-        } finally {
-          if (token === this.token) this.planning.set(false);
-        }
+        await this.runPlan(partIri, gripperIri, token);
         if (token !== this.token) return;
-        this.poseCache.clear();
-        this.modePoses.set(null);
         this.planStep.set('Loading the planned grasp poses');
         [stored, saved] = await this.readPlan(partIri, gripperIri);
         if (token !== this.token) return;
@@ -381,6 +391,21 @@ export class GraspPlannerComponent {
     }
   }
 
+  /** plan.ru for the pair (seconds of store CPU: progress shows while it runs). */
+  private async runPlan(partIri: string, gripperIri: string, token: number): Promise<void> {
+    this.planning.set(true);
+    try {
+      performance.mark('planner-plan-start');
+      await this.planner.planPoses(partIri, gripperIri);
+      performance.mark('planner-plan-end');
+    } finally {
+      if (token === this.token) this.planning.set(false);
+    }
+    if (token !== this.token) return;
+    this.poseCache.clear();
+    this.modePoses.set(null);
+  }
+
   private readPlan(partIri: string, gripperIri: string): Promise<[Map<string, PlannedMode>, SavedGrasp | null]> {
     return Promise.all([this.planner.storedPlan(partIri, gripperIri), this.planner.savedGrasp(partIri, gripperIri)]);
   }
@@ -388,7 +413,7 @@ export class GraspPlannerComponent {
   /** "Plan again": plan.ru for the pair, replacing its stored poses (the saved grasp stays). */
   protected async replan(): Promise<void> {
     const modes = this.modes(), gripperIri = this.gripper();
-    if (!modes || !gripperIri || this.planStep()) return;
+    if (!modes || !gripperIri || this.planStep() || this.planning()) return;
     const token = this.token;
     this.planNotice.set(null);
     try {
