@@ -165,7 +165,12 @@ try {
     const openPlanner = async (drop) => {
       if (drop) await post(sparql('planning/forget.ru').replace(/VALUES \?object \{\s*\}/g, `VALUES ?object { <${CUBE}> }`));
       await page.goto(`${server.url}/parts/${encodeURIComponent(CUBE)}/plan?gripper=${encodeURIComponent(SCHUNK)}`);
-      await page.locator('[data-testid=grasp] [data-testid=pose-position]').waitFor({ timeout: 120_000 });
+      await page.locator('app-part-viewer .viewer[data-rendered=true]').waitFor({ timeout: 120_000 });
+      await page.waitForFunction(() => !document.querySelector('.progress'), null, { timeout: 120_000 });
+      // (a build before issue 9 §5, BENCH_STATIC_DIR, has no grasp card: its first frame is measured alone)
+      if (await page.locator('[data-testid=grasp]').count()) {
+        await page.locator('[data-testid=grasp] [data-testid=pose-position]').waitFor({ timeout: 120_000 });
+      }
       return page.evaluate(() => {
         const at = (n) => performance.getEntriesByName(n).at(-1)?.startTime ?? NaN;
         return { frame: at('viewer-first-frame'), planStart: at('planner-plan-start'), planEnd: at('planner-plan-end'), pose: at('planner-pose-shown') };
