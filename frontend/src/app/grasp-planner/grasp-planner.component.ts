@@ -212,15 +212,15 @@ export class GraspPlannerComponent {
     const pose = this.currentPose();
     const contact = [...this.contactLinks()].map(linkName);
     const fingers = contact.length && contact.every((n) => n.endsWith('finger')) ? 'fingers' : contact.join(', ') || 'fingers';
-    const out: LegendEntry[] = [{ label: pose ? 'selected match (part faces and gripper pads)' : 'selected match (part faces)', color: MATCH_COLOR },
+    const out: LegendEntry[] = [{ label: pose ? 'selected match (faces and pads)' : 'selected match', color: MATCH_COLOR },
       { label: 'noGrasp face', color: NO_GRASP }];
     if (this.selected() && !this.selected()!.valid) out.push({ label: 'noGrasp face of the selected match', color: MATCH_COLOR, outline: true });
     if (pose) {
-      out.push({ label: `gripper ${fingers} at the grasp`, color: FINGER_COLOR }, { label: 'gripper body', color: BODY_COLOR });
+      out.push({ label: `gripper ${fingers}`, color: FINGER_COLOR }, { label: 'gripper body', color: BODY_COLOR });
       if (pose.collidingLink) out.push({ label: `colliding link (${linkName(pose.collidingLink)})`, color: COLLISION_COLOR });
-      if (this.showApproach()) out.push({ label: 'gripper before the approach (pre-grasp pose)', color: GHOST_COLOR });
+      if (this.showApproach()) out.push({ label: 'pre-grasp pose (see-through)', color: GHOST_COLOR });
     }
-    if (pose) out.push({ label: 'table the part stands on', color: TABLE_COLOR });
+    if (pose) out.push({ label: 'table', color: TABLE_COLOR });
     return out;
   });
   protected readonly rangeText = rangeText;
