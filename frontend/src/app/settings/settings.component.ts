@@ -57,8 +57,11 @@ export class SettingsComponent {
   protected readonly error = signal<unknown>(null);
   protected readonly invalid = signal<string | null>(null);
   protected readonly checking = signal(false);
+  /** bumped by every action, so that a test's late answer never overwrites what a later Save or reset said */
+  private action = 0;
 
   private clear(): void {
+    this.action++;
     this.status.set(null);
     this.error.set(null);
     this.invalid.set(null);
@@ -103,14 +106,16 @@ export class SettingsComponent {
     if (problem) this.invalid.set(problem);
     if (importProblem) this.importInvalid.set(importProblem);
     this.checking.set(true);
+    const mine = this.action;
+    const current = (set: () => void) => { if (this.action === mine) set(); };
     const unsaved = (typed: string, saved: string) => (typed === saved ? '' : ' (not saved yet)');
     const store = problem ? Promise.resolve() : this.files.get('parts/list.rq').then((q) => this.kb.query(q, 'Test connection', { at: url }))
-      .then((r) => this.status.set(`Connected to ${url}: ${r.results.bindings.length} parts in the store${unsaved(url, this.settings.storeUrl())}`))
-      .catch((e) => this.error.set(e));
+      .then((r) => current(() => this.status.set(`Connected to ${url}: ${r.results.bindings.length} parts in the store${unsaved(url, this.settings.storeUrl())}`)))
+      .catch((e) => current(() => this.error.set(e)));
     const target = importUrl || defaultStepImportUrl(url);
     const step = importProblem ? Promise.resolve() : this.stepImport.probe(target)
-      .then(() => this.importStatus.set(`The STEP import at ${target} answers${unsaved(target, this.settings.stepImportUrl())}`))
-      .catch((e) => this.importError.set(e));
+      .then(() => current(() => this.importStatus.set(`The STEP import at ${target} answers${unsaved(target, this.settings.stepImportUrl())}`)))
+      .catch((e) => current(() => this.importError.set(e)));
     await Promise.all([store, step]);
     this.checking.set(false);
   }
