@@ -52,6 +52,11 @@
     <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-rio-rdfxml</artifactId></dependency>
     <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-rio-jsonld</artifactId></dependency>
     <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-queryresultio-sparqlxml</artifactId></dependency>
+    <!-- binary results and RDF: what RDF4J's own client (HTTPRepository) asks for first and sends statements in -->
+    <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-queryresultio-binary</artifactId></dependency>
+    <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-rio-binary</artifactId></dependency>
+    <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-rio-nquads</artifactId></dependency>
+    <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-rio-trig</artifactId></dependency>
     <dependency>
       <groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-queryresultio-sparqljson</artifactId>
       <version>${rdf4j.resultio.version}</version>
@@ -79,6 +84,35 @@
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
+      <scope>test</scope>
+    </dependency>
+
+    <!-- RDF4J's own client and repository test suite, run against the embedded server over HTTP
+         (local.kb.grasp.protocol.rdf4jsuite); the suite's JUnit 4 runner and logback are not needed -->
+    <dependency>
+      <groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-repository-http</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-repository-testsuite</artifactId>
+      <version>${rdf4j.version}</version>
+      <scope>test</scope>
+      <exclusions>
+        <exclusion><groupId>org.junit.vintage</groupId><artifactId>junit-vintage-engine</artifactId></exclusion>
+        <exclusion><groupId>ch.qos.logback</groupId><artifactId>logback-classic</artifactId></exclusion>
+      </exclusions>
+    </dependency>
+    <!-- TupleQueryResultTest sets logback levels by casting SLF4J's logger: logback must be the binding there
+         (1.5: an SLF4J 2 provider; the suite's own 1.2 is not). Only on the suite's class path, see surefire. -->
+    <dependency>
+      <groupId>ch.qos.logback</groupId><artifactId>logback-classic</artifactId>
+      <version>1.5.36</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <!-- RDF4J's BOM pins logback-core to 1.2: keep it at the classic's version -->
+      <groupId>ch.qos.logback</groupId><artifactId>logback-core</artifactId>
+      <version>1.5.36</version>
       <scope>test</scope>
     </dependency>
 
@@ -111,7 +145,32 @@
             <!-- stock RDF4J Server test harness: where the WAR below is copied to -->
             <stock.rdf4j.war>${stock-rdf4j.war}</stock.rdf4j.war>
           </systemPropertyVariables>
+          <!-- the product's tests log through slf4j-simple; RDF4J's suite (below) through logback -->
+          <classpathDependencyExcludes>
+            <classpathDependencyExclude>ch.qos.logback:logback-classic</classpathDependencyExclude>
+            <classpathDependencyExclude>ch.qos.logback:logback-core</classpathDependencyExclude>
+          </classpathDependencyExcludes>
+          <excludes>
+            <exclude>**/rdf4jsuite/**</exclude>
+          </excludes>
         </configuration>
+        <executions>
+          <!-- RDF4J's repository test suite against the embedded server over HTTP (local.kb.grasp.protocol.rdf4jsuite) -->
+          <execution>
+            <id>rdf4j-repository-suite</id>
+            <phase>test</phase>
+            <goals><goal>test</goal></goals>
+            <configuration>
+              <includes>
+                <include>**/rdf4jsuite/Http*Test.java</include>
+              </includes>
+              <excludes combine.self="override"/>
+              <classpathDependencyExcludes combine.self="override">
+                <classpathDependencyExclude>org.slf4j:slf4j-simple</classpathDependencyExclude>
+              </classpathDependencyExcludes>
+            </configuration>
+          </execution>
+        </executions>
       </plugin>
       <!-- Integration tests (*IT) run after `package`, on the plugin jar as shipped -->
       <plugin>

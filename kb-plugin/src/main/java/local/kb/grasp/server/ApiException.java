@@ -5,14 +5,25 @@ final class ApiException extends RuntimeException {
     final int status;
     final int line;
     final int column;
+    /**
+     * RDF4J's error type ("MALFORMED QUERY", "MALFORMED DATA", "UNSUPPORTED FILE FORMAT", "UNSUPPORTED QUERY
+     * LANGUAGE") or null: a plain-text answer starts with it, so RDF4J's client raises the matching exception
+     * (MalformedQueryException, RDFParseException, ...) instead of a generic one.
+     */
+    final String errorType;
 
     ApiException(int status, String message) {
         this(status, message, -1, -1);
     }
 
     ApiException(int status, String message, int line, int column) {
+        this(status, null, message, line, column);
+    }
+
+    ApiException(int status, String errorType, String message, int line, int column) {
         super(message, null, false, false);
         this.status = status;
+        this.errorType = errorType;
         this.line = line;
         this.column = column;
     }

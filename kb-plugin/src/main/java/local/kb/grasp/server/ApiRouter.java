@@ -17,6 +17,9 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
     private final StatementsHandler statements;
     private final GraphStoreHandler graphs;
     private final RepositoryInfoHandler info;
+    private final NamespacesHandler namespaces;
+    private final RepositoryConfigHandler repositoryConfig = new RepositoryConfigHandler();
+    private final TransactionHandler transactions;
     private final StaticFilesHandler files;
     private final StepImportHandler stepImport;
     private final Set<String> corsOrigins;
@@ -28,6 +31,8 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
         this.statements = new StatementsHandler(repository, config);
         this.graphs = new GraphStoreHandler(repository, config);
         this.info = new RepositoryInfoHandler(repository);
+        this.namespaces = new NamespacesHandler(repository, config);
+        this.transactions = new TransactionHandler(repository, config, query);
         this.files = files;
         this.stepImport = new StepImportHandler(config, StepImportConfig.fromEnvironment());
         this.corsOrigins = config.corsOrigins();
@@ -69,6 +74,7 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
     /** Stops what the router started beside the store (the STEP converter's worker process). */
     @Override
     public void close() {
+        transactions.close();
         stepImport.close();
     }
 
@@ -89,9 +95,15 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
                 case "statements" -> statements.handle(ex);
                 case "size" -> info.size(ex);
                 case "contexts" -> info.contexts(ex);
-                case "namespaces" -> info.namespaces(ex);
+                case "namespaces" -> namespaces.all(ex);
+                case "config" -> repositoryConfig.handle(ex);
+                case "transactions" -> transactions.begin(ex);
                 default -> {
-                    if (rest.startsWith("rdf-graphs/") && rest.length() > "rdf-graphs/".length()) {
+                    if (rest.startsWith("namespaces/")) {
+                        namespaces.one(ex, rest.substring("namespaces/".length()));
+                    } else if (rest.startsWith("transactions/")) {
+                        transactions.handle(ex, rest.substring("transactions/".length()));
+                    } else if (rest.startsWith("rdf-graphs/") && rest.length() > "rdf-graphs/".length()) {
                         graphs.handle(ex, rest.substring("rdf-graphs/".length()));
                     } else if (rest.equals("rdf-graphs")) {
                         info.contexts(ex);

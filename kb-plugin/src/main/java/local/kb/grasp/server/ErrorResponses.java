@@ -12,7 +12,6 @@ import org.eclipse.rdf4j.sail.SailException;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.util.Locale;
 import java.util.logging.Level;
 import java.util.logging.Logger;
 import java.util.regex.Matcher;
@@ -25,6 +24,10 @@ import java.util.regex.Pattern;
 final class ErrorResponses {
     private static final Logger LOG = Logger.getLogger(ErrorResponses.class.getName());
     private static final Pattern LINE_COLUMN = Pattern.compile("line (\\d+), column (\\d+)");
+    /** RDF4J's error types (org.eclipse.rdf4j.http.protocol.error.ErrorType), see {@link ApiException#errorType}. */
+    static final String MALFORMED_QUERY = "MALFORMED QUERY";
+    static final String MALFORMED_DATA = "MALFORMED DATA";
+    static final String UNSUPPORTED_FILE_FORMAT = "UNSUPPORTED FILE FORMAT";
 
     private ErrorResponses() {
     }
@@ -40,11 +43,11 @@ final class ErrorResponses {
         }
         RDFParseException parse = find(t, RDFParseException.class);
         if (parse != null) {
-            return new ApiException(400, "malformed RDF: " + parse.getMessage(),
+            return new ApiException(400, MALFORMED_DATA, "malformed RDF: " + parse.getMessage(),
                     (int) parse.getLineNumber(), (int) parse.getColumnNumber());
         }
         if (t instanceof UnsupportedRDFormatException u) {
-            return new ApiException(415, u.getMessage());
+            return new ApiException(415, UNSUPPORTED_FILE_FORMAT, u.getMessage(), -1, -1);
         }
         MalformedQueryException mq = find(t, MalformedQueryException.class);
         if (mq != null) return syntaxError("malformed SPARQL: ", mq.getMessage());
@@ -94,7 +97,7 @@ final class ErrorResponses {
             line = Integer.parseInt(m.group(1));
             col = Integer.parseInt(m.group(2));
         }
-        return new ApiException(400, prefix + msg, line, col);
+        return new ApiException(400, MALFORMED_QUERY, prefix + msg, line, col);
     }
 
     static boolean isTimeout(Throwable t) {
@@ -111,7 +114,8 @@ final class ErrorResponses {
     static void send(HttpExchange ex, ApiException e) {
         try {
             String accept = ex.getRequestHeaders().getFirst("Accept");
-            boolean json = accept != null && accept.toLowerCase(Locale.ROOT).contains("json");
+            // JSON when the client prefers JSON (the GUI); RDF4J's client prefers binary and reads the text form
+            boolean json = ContentNegotiation.prefersJson(accept);
             byte[] body;
             String type;
             if (json) {
@@ -121,7 +125,7 @@ final class ErrorResponses {
                 body = sb.append("}\n").toString().getBytes(StandardCharsets.UTF_8);
                 type = "application/json; charset=UTF-8";
             } else {
-                String text = e.getMessage();
+                String text = (e.errorType != null ? e.errorType + ": " : "") + e.getMessage();
                 if (e.line >= 0 && !text.contains("line " + e.line)) {
                     text += " (line " + e.line + (e.column >= 0 ? ", column " + e.column : "") + ")";
                 }

@@ -1,6 +1,8 @@
 package local.kb.grasp.server;
 
 import org.eclipse.rdf4j.query.resultio.BooleanQueryResultFormat;
+import org.eclipse.rdf4j.query.resultio.QueryResultIO;
+import org.eclipse.rdf4j.query.resultio.TupleQueryResultWriter;
 import org.eclipse.rdf4j.query.resultio.TupleQueryResultFormat;
 import org.eclipse.rdf4j.rio.RDFFormat;
 import org.eclipse.rdf4j.rio.RDFParserRegistry;
@@ -20,11 +22,16 @@ final class Formats {
     private Formats() {
     }
 
+    /**
+     * SELECT results. CSV is the one lossy format (no datatypes or language tags, IRIs and strings look
+     * alike): among formats of equal quality it comes last. Binary is what RDF4J's own client prefers.
+     */
     static final List<ContentNegotiation.Offer<TupleQueryResultFormat>> TUPLE = List.of(
             offer(TupleQueryResultFormat.JSON),
             offer(TupleQueryResultFormat.SPARQL),
-            offer(TupleQueryResultFormat.CSV),
-            offer(TupleQueryResultFormat.TSV));
+            offer(TupleQueryResultFormat.BINARY),
+            offer(TupleQueryResultFormat.TSV),
+            new ContentNegotiation.Offer<>(TupleQueryResultFormat.CSV.getMIMETypes(), TupleQueryResultFormat.CSV, false));
 
     /** ASK: JSON, XML, or plain "true"/"false" (value null). */
     static final List<ContentNegotiation.Offer<BooleanQueryResultFormat>> BOOLEAN = List.of(
@@ -32,12 +39,18 @@ final class Formats {
             offer(BooleanQueryResultFormat.SPARQL),
             new ContentNegotiation.Offer<>(List.of("text/boolean", "text/plain"), null));
 
+    /**
+     * RDF (CONSTRUCT/DESCRIBE, statements, graphs). RDF/XML cannot write every predicate IRI (one without
+     * a local name, e.g. {@code <urn:p>}): among formats of equal quality it comes last.
+     */
     static final List<ContentNegotiation.Offer<RDFFormat>> RDF = List.of(
             offer(RDFFormat.TURTLE),
             offer(RDFFormat.NTRIPLES),
-            offer(RDFFormat.RDFXML),
+            offer(RDFFormat.NQUADS),
+            offer(RDFFormat.TRIG),
             new ContentNegotiation.Offer<>(List.of("application/ld+json", "application/json"), RDFFormat.JSONLD),
-            offer(RDFFormat.TRIG));
+            offer(RDFFormat.BINARY),
+            new ContentNegotiation.Offer<>(RDFFormat.RDFXML.getMIMETypes(), RDFFormat.RDFXML, false));
 
     private static <F extends org.eclipse.rdf4j.common.lang.FileFormat> ContentNegotiation.Offer<F> offer(F f) {
         List<String> mimes = new ArrayList<>(f.getMIMETypes());
@@ -55,6 +68,12 @@ final class Formats {
         return writer;
     }
 
+    /** A writer of SELECT results that writes every term as stored (see {@link TermFaithfulTsvWriter}). */
+    static TupleQueryResultWriter tupleWriter(TupleQueryResultFormat format, OutputStream out) {
+        if (format.equals(TupleQueryResultFormat.TSV)) return new TermFaithfulTsvWriter(out);
+        return QueryResultIO.createTupleWriter(format, out);
+    }
+
     /** Content-Type header value for a format (with charset where the format is text). */
     static String contentType(org.eclipse.rdf4j.common.lang.FileFormat f, String mime) {
         return f != null && f.hasCharset() ? mime + "; charset=UTF-8" : mime;
@@ -70,7 +89,8 @@ final class Formats {
     }
 
     static ApiException unsupportedMediaType(String mediaType) {
-        return new ApiException(415, "unsupported Content-Type '" + mediaType + "'; send text/turtle, "
-                + "application/rdf+xml, application/n-triples, application/ld+json or application/trig");
+        return new ApiException(415, ErrorResponses.UNSUPPORTED_FILE_FORMAT, "unsupported Content-Type '" + mediaType + "'; send text/turtle, "
+                + "application/rdf+xml, application/n-triples, application/n-quads, application/ld+json, "
+                + "application/trig or application/x-binary-rdf", -1, -1);
     }
 }

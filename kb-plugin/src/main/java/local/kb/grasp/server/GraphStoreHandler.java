@@ -2,10 +2,13 @@ package local.kb.grasp.server;
 
 import com.sun.net.httpserver.HttpExchange;
 import org.eclipse.rdf4j.model.Resource;
+import org.eclipse.rdf4j.model.Statement;
 import org.eclipse.rdf4j.model.impl.SimpleValueFactory;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
+import org.eclipse.rdf4j.rio.RDFHandler;
+import org.eclipse.rdf4j.rio.helpers.RDFHandlerWrapper;
 
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
@@ -62,7 +65,24 @@ final class GraphStoreHandler {
             DeferredOutput out = new DeferredOutput(ex, Formats.contentType(offer.value(), offer.contentType()),
                     QueryHandler.BUFFER_BYTES);
             QueryHandler.run(out, config.queryTimeoutSeconds(), System.nanoTime(),
-                    () -> conn.exportStatements(null, null, null, infer, Formats.writer(offer.value(), out), graph));
+                    () -> conn.exportStatements(null, null, null, infer, new TriplesOnly(Formats.writer(offer.value(), out)), graph));
+        }
+    }
+
+    /**
+     * A graph's content is triples (SPARQL 1.1 Graph Store Protocol): the statements are written without their
+     * graph name, so JSON-LD is the triples themselves rather than one {@code @graph} object named by the
+     * graph's IRI (which rdflib and Jena read as an empty default graph), and TriG/N-Quads carry no name.
+     */
+    private static final class TriplesOnly extends RDFHandlerWrapper {
+        TriplesOnly(RDFHandler writer) {
+            super(writer);
+        }
+
+        @Override
+        public void handleStatement(Statement st) {
+            super.handleStatement(st.getContext() == null ? st
+                    : SimpleValueFactory.getInstance().createStatement(st.getSubject(), st.getPredicate(), st.getObject()));
         }
     }
 

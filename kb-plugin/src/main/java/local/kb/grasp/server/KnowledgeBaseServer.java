@@ -29,6 +29,13 @@ public final class KnowledgeBaseServer implements AutoCloseable {
         if (System.getProperty("java.util.logging.SimpleFormatter.format") == null) {
             System.setProperty("java.util.logging.SimpleFormatter.format", "[%1$tT] %4$s %3$s: %5$s%6$s%n");
         }
+        // The JDK's HTTP server writes a response's headers and body in separate packets; without TCP_NODELAY
+        // the body waits for the client's delayed ACK of the headers: ~40 ms per request on a kept-alive
+        // connection (RDF4J's client: 46 ms per getStatements, 0.x ms with it). Read once, when the first
+        // HttpServer is created.
+        if (System.getProperty("sun.net.httpserver.nodelay") == null) {
+            System.setProperty("sun.net.httpserver.nodelay", "true");
+        }
     }
 
     private static final Logger LOG = Logger.getLogger(KnowledgeBaseServer.class.getName());

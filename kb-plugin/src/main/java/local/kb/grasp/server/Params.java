@@ -30,6 +30,11 @@ final class Params {
         return values.getOrDefault(name, List.of());
     }
 
+    /** The parameter names, in request order. */
+    java.util.Set<String> names() {
+        return values.keySet();
+    }
+
     boolean has(String name) {
         return values.containsKey(name);
     }

@@ -1,7 +1,9 @@
 package local.kb.grasp.server;
 
 import com.sun.net.httpserver.HttpExchange;
+import org.eclipse.rdf4j.model.Value;
 import org.eclipse.rdf4j.query.BooleanQuery;
+import org.eclipse.rdf4j.query.Dataset;
 import org.eclipse.rdf4j.query.GraphQuery;
 import org.eclipse.rdf4j.query.Query;
 import org.eclipse.rdf4j.query.QueryLanguage;
@@ -17,6 +19,7 @@ import org.eclipse.rdf4j.repository.RepositoryConnection;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
+import java.util.Map;
 import java.util.logging.Level;
 import java.util.logging.Logger;
 
@@ -38,54 +41,76 @@ final class QueryHandler {
         String query;
         switch (ex.getRequestMethod()) {
             case "GET", "HEAD" -> query = params.first("query");
-            case "POST" -> {
-                String type = Exchanges.mediaType(ex);
-                byte[] body = Exchanges.readBody(ex, config.maxBodyBytes());
-                if (type.equals("application/x-www-form-urlencoded")) {
-                    params.merge(Exchanges.parseForm(new String(body, StandardCharsets.US_ASCII), Exchanges.charset(ex)));
-                    query = params.first("query");
-                } else if (type.equals("application/sparql-query")) {
-                    query = new String(body, Exchanges.charset(ex));
-                } else {
-                    throw new ApiException(415, "send the query as application/sparql-query or as form "
-                            + "parameter 'query' (application/x-www-form-urlencoded), not '" + type + "'");
-                }
-            }
+            case "POST" -> query = postedQuery(ex, params, config.maxBodyBytes());
             default -> throw ApiException.methodNotAllowed(ex.getRequestMethod());
         }
+        Request request = request(params, query);
+        try (RepositoryConnection conn = repository.getConnection()) {
+            answer(ex, conn, request);
+        }
+    }
+
+    /**
+     * The query of a request with a body: form parameter {@code query} (application/x-www-form-urlencoded,
+     * merged into {@code params}) or the body itself (application/sparql-query).
+     */
+    static String postedQuery(HttpExchange ex, Params params, long maxBodyBytes) throws IOException {
+        String type = Exchanges.mediaType(ex);
+        byte[] body = Exchanges.readBody(ex, maxBodyBytes);
+        if (type.equals("application/x-www-form-urlencoded")) {
+            params.merge(Exchanges.parseForm(new String(body, StandardCharsets.US_ASCII), Exchanges.charset(ex)));
+            return params.first("query");
+        }
+        if (type.equals("application/sparql-query")) return new String(body, Exchanges.charset(ex));
+        throw new ApiException(415, "send the query as application/sparql-query or as form "
+                + "parameter 'query' (application/x-www-form-urlencoded), not '" + type + "'");
+    }
+
+    /** A checked query request: the text and every protocol parameter that changes its answer. */
+    record Request(String query, ParsedQuery parsed, String baseUri, boolean infer, int timeout, Dataset dataset,
+                   Map<String, Value> bindings) {
+    }
+
+    /** Checks the query and its parameters (400 for anything wrong or unsupported, SERVICE refused). */
+    Request request(Params params, String query) {
         if (query == null || query.isBlank()) {
             if (params.has("update")) {
                 throw ApiException.badRequest("SPARQL updates go to POST /repositories/kb/statements");
             }
             throw ApiException.badRequest("missing parameter 'query'");
         }
-        String baseUri = params.first("baseURI");
+        ProtocolParameters.requireSparql(params);
+        String baseUri = ProtocolParameters.baseUri(params);
         ParsedQuery parsed = RequestGuards.parseQuery(query, baseUri);
-        boolean infer = params.bool("infer", true);
-        int timeout = timeout(params);
-        String accept = ex.getRequestHeaders().getFirst("Accept");
+        return new Request(query, parsed, baseUri, params.bool("infer", true), timeout(params),
+                ProtocolParameters.queryDataset(params), ProtocolParameters.bindings(params));
+    }
 
+    /** Evaluates the request on {@code conn} and writes the answer in the format the client accepts. */
+    static void answer(HttpExchange ex, RepositoryConnection conn, Request r) throws IOException {
+        String accept = ex.getRequestHeaders().getFirst("Accept");
+        int timeout = r.timeout();
         long start = System.nanoTime();
-        try (RepositoryConnection conn = repository.getConnection()) {
-            Query q = conn.prepareQuery(QueryLanguage.SPARQL, query, baseUri);
-            q.setIncludeInferred(infer);
-            q.setMaxExecutionTime(timeout);
-            if (parsed instanceof ParsedBooleanQuery) {
-                answerBoolean(ex, (BooleanQuery) q, accept, timeout, start);
-            } else if (parsed instanceof ParsedGraphQuery) {
-                var offer = ContentNegotiation.chooseOr406(accept, Formats.RDF);
-                DeferredOutput out = new DeferredOutput(ex, Formats.contentType(offer.value(), offer.contentType()), BUFFER_BYTES);
-                run(out, timeout, start, () -> ((GraphQuery) q).evaluate(Formats.writer(offer.value(), out)));
-            } else {
-                var offer = ContentNegotiation.chooseOr406(accept, Formats.TUPLE);
-                TupleQueryResultFormat f = offer.value();
-                DeferredOutput out = new DeferredOutput(ex, Formats.contentType(f, offer.contentType()), BUFFER_BYTES);
-                run(out, timeout, start, () -> ((TupleQuery) q).evaluate(QueryResultIO.createTupleWriter(f, out)));
-            }
+        Query q = conn.prepareQuery(QueryLanguage.SPARQL, r.query(), r.baseUri());
+        q.setIncludeInferred(r.infer());
+        q.setMaxExecutionTime(timeout);
+        if (r.dataset() != null) q.setDataset(r.dataset());
+        r.bindings().forEach(q::setBinding);
+        if (r.parsed() instanceof ParsedBooleanQuery) {
+            answerBoolean(ex, (BooleanQuery) q, accept, timeout, start);
+        } else if (r.parsed() instanceof ParsedGraphQuery) {
+            var offer = ContentNegotiation.chooseOr406(accept, Formats.RDF);
+            DeferredOutput out = new DeferredOutput(ex, Formats.contentType(offer.value(), offer.contentType()), BUFFER_BYTES);
+            run(out, timeout, start, () -> ((GraphQuery) q).evaluate(Formats.writer(offer.value(), out)));
+        } else {
+            var offer = ContentNegotiation.chooseOr406(accept, Formats.TUPLE);
+            TupleQueryResultFormat f = offer.value();
+            DeferredOutput out = new DeferredOutput(ex, Formats.contentType(f, offer.contentType()), BUFFER_BYTES);
+            run(out, timeout, start, () -> ((TupleQuery) q).evaluate(Formats.tupleWriter(f, out)));
         }
     }
 
-    private void answerBoolean(HttpExchange ex, BooleanQuery q, String accept, int timeout, long start)
+    private static void answerBoolean(HttpExchange ex, BooleanQuery q, String accept, int timeout, long start)
             throws IOException {
         var offer = ContentNegotiation.chooseOr406(accept, Formats.BOOLEAN);
         boolean value;

@@ -1,7 +1,6 @@
 package local.kb.grasp.server;
 
 import com.sun.net.httpserver.HttpExchange;
-import org.eclipse.rdf4j.model.Namespace;
 import org.eclipse.rdf4j.model.Resource;
 import org.eclipse.rdf4j.model.ValueFactory;
 import org.eclipse.rdf4j.model.impl.SimpleValueFactory;
@@ -19,7 +18,7 @@ import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 
-/** {@code /protocol}, {@code /repositories}, {@code /repositories/kb/size|contexts|namespaces}. */
+/** {@code /protocol}, {@code /repositories}, {@code /repositories/kb/size|contexts}. */
 final class RepositoryInfoHandler {
     static final String PROTOCOL_VERSION = "12";
     private static final ValueFactory VF = SimpleValueFactory.getInstance();
@@ -75,22 +74,7 @@ final class RepositoryInfoHandler {
         table(ex, List.of("contextID"), rows);
     }
 
-    void namespaces(HttpExchange ex) throws IOException {
-        requireGet(ex);
-        List<BindingSet> rows = new ArrayList<>();
-        try (RepositoryConnection conn = repository.getConnection();
-             RepositoryResult<Namespace> ns = conn.getNamespaces()) {
-            for (Namespace n : ns) {
-                MapBindingSet b = new MapBindingSet();
-                b.addBinding("prefix", VF.createLiteral(n.getPrefix()));
-                b.addBinding("namespace", VF.createLiteral(n.getName()));
-                rows.add(b);
-            }
-        }
-        table(ex, List.of("prefix", "namespace"), rows);
-    }
-
-    private static void table(HttpExchange ex, List<String> vars, List<BindingSet> rows) throws IOException {
+    static void table(HttpExchange ex, List<String> vars, List<BindingSet> rows) throws IOException {
         var offer = ContentNegotiation.chooseOr406(ex.getRequestHeaders().getFirst("Accept"), Formats.TUPLE);
         TupleQueryResultFormat f = offer.value();
         ByteArrayOutputStream buf = new ByteArrayOutputStream();

@@ -54,7 +54,7 @@ final class RequestGuards {
         String msg = String.valueOf(e.getMessage()).toLowerCase(java.util.Locale.ROOT);
         if (api.line < 0 && (msg.contains("end of file") || msg.contains("<eof>") || msg.contains("closing brace missing"))) {
             String[] lines = text.split("\r?\n", -1);
-            return new ApiException(400, api.getMessage(), lines.length, lines[lines.length - 1].length() + 1);
+            return new ApiException(400, api.errorType, api.getMessage(), lines.length, lines[lines.length - 1].length() + 1);
         }
         return api;
     }

@@ -4,15 +4,19 @@ import com.sun.net.httpserver.HttpExchange;
 import org.eclipse.rdf4j.model.IRI;
 import org.eclipse.rdf4j.model.Resource;
 import org.eclipse.rdf4j.model.Value;
+import org.eclipse.rdf4j.query.Dataset;
+import org.eclipse.rdf4j.query.parser.ParsedUpdate;
 import org.eclipse.rdf4j.query.QueryLanguage;
 import org.eclipse.rdf4j.query.Update;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
+import org.eclipse.rdf4j.rio.helpers.BasicParserSettings;
 
 import java.io.ByteArrayInputStream;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
+import java.util.Map;
 
 /** {@code /repositories/kb/statements}: SPARQL update, RDF upload, statement export and removal. */
 final class StatementsHandler {
@@ -66,8 +70,11 @@ final class StatementsHandler {
         }
         RDFFormat format = Formats.parserFormat(type).orElseThrow(() -> Formats.unsupportedMediaType(type));
         Resource[] contexts = RdfValues.contexts(p.all("context"));
-        String base = p.first("baseURI") != null ? p.first("baseURI") : Exchanges.requestUrl(ex);
+        String base = ProtocolParameters.baseUri(p) != null ? ProtocolParameters.baseUri(p) : Exchanges.requestUrl(ex);
+        // RDF4J's client names blank nodes across requests (add(bob, …), then hasStatement(bob, …))
+        boolean preserveNodeIds = p.bool("preserveNodeId", false);
         Transactions.write(repository, conn -> {
+            if (preserveNodeIds) conn.getParserConfig().set(BasicParserSettings.PRESERVE_BNODE_IDS, true);
             if (replace) conn.clear(contexts);
             conn.add(new ByteArrayInputStream(body), base, format, contexts);
             return null;
@@ -76,23 +83,50 @@ final class StatementsHandler {
     }
 
     private void update(HttpExchange ex, Params p, String update) throws IOException {
-        String base = p.first("baseURI");
-        RequestGuards.parseUpdate(update, base);
-        boolean infer = p.bool("infer", true);
-        int timeout = config.queryTimeoutSeconds();
-        long start = System.nanoTime();
-        try {
-            Transactions.write(repository, conn -> {
-                Update u = conn.prepareUpdate(QueryLanguage.SPARQL, update, base);
+        UpdateRequest request = updateRequest(p, update, config.queryTimeoutSeconds());
+        Transactions.write(repository, conn -> {
+            request.execute(conn);
+            return null;
+        });
+        Exchanges.noContent(ex, 204);
+    }
+
+    /** A checked update request: the text and the protocol parameters that change what it does. */
+    record UpdateRequest(String update, String baseUri, boolean infer, int timeout, Dataset dataset,
+                         Map<String, Value> bindings) {
+        /** Runs the update on {@code conn} (inside the caller's transaction); failures become API errors. */
+        void execute(RepositoryConnection conn) {
+            long start = System.nanoTime();
+            try {
+                Update u = conn.prepareUpdate(QueryLanguage.SPARQL, update, baseUri);
                 u.setIncludeInferred(infer);
                 u.setMaxExecutionTime(timeout);
+                if (dataset != null) u.setDataset(dataset);
+                bindings.forEach(u::setBinding);
                 u.execute();
-                return null;
-            });
-        } catch (RuntimeException e) {
-            throw ErrorResponses.toApi(e, timeout, start);
+            } catch (RuntimeException e) {
+                throw ErrorResponses.toApi(e, timeout, start);
+            }
         }
-        Exchanges.noContent(ex, 204);
+    }
+
+    /** Checks an update and its parameters (400 for anything wrong or unsupported, SERVICE and LOAD refused). */
+    static UpdateRequest updateRequest(Params p, String update, int limitSeconds) {
+        ProtocolParameters.requireSparql(p);
+        String base = ProtocolParameters.baseUri(p);
+        ParsedUpdate parsed = RequestGuards.parseUpdate(update, base);
+        int timeout = limitSeconds;
+        String t = p.first("timeout");
+        if (t != null && !t.isBlank()) {
+            try {
+                int asked = Integer.parseInt(t.trim());
+                if (asked > 0 && asked < limitSeconds) timeout = asked;
+            } catch (NumberFormatException e) {
+                throw ApiException.badRequest("parameter 'timeout' must be a number of seconds");
+            }
+        }
+        return new UpdateRequest(update, base, p.bool("infer", true), timeout,
+                ProtocolParameters.updateDataset(p, parsed), ProtocolParameters.bindings(p));
     }
 
     private void delete(HttpExchange ex, Params p) throws IOException {
