@@ -1,0 +1,13 @@
+package local.kb.grasp.protocol.rdf4jsuite;
+
+import org.eclipse.rdf4j.repository.Repository;
+import org.eclipse.rdf4j.repository.http.HTTPRepository;
+import org.eclipse.rdf4j.testsuite.repository.SparqlOrderByTest;
+
+/** RDF4J's {@code SparqlOrderByTest}, through its HTTP client, against the embedded server (see EmptyKnowledgeBase). */
+public class HttpSparqlOrderByTest extends SparqlOrderByTest {
+    @Override
+    protected Repository newRepository() {
+        return new HTTPRepository(EmptyKnowledgeBase.repositoryUrl());
+    }
+}
