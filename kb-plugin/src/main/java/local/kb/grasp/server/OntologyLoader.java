@@ -1,5 +1,7 @@
 package local.kb.grasp.server;
 
+import org.eclipse.rdf4j.model.IRI;
+import org.eclipse.rdf4j.model.impl.SimpleValueFactory;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
@@ -18,12 +20,18 @@ import java.util.stream.Stream;
 
 /**
  * Loads the ontologies into an empty store on first start: every {@code *.ttl, *.owl, *.rdf, *.jsonld, *.nt}
- * under the folder (recursively, sorted by path) into the default graph, in one transaction. A marker
- * file in the data folder records that it was done, so a restart never loads twice.
+ * under the folder (recursively, sorted by path), each file into its own named graph
+ * {@code <urn:kb:file:RELATIVE/PATH>} (as {@code deploy/init-kb.sh} loads a stock RDF4J Server), in one
+ * transaction. A client can then replace one file cleanly: {@code PUT /repositories/kb/statements?context=<urn:kb:file:…>}
+ * (or the Graph Store). Queries still see everything: RDF4J's default graph is the union of all graphs,
+ * and a DELETE without GRAPH reaches into every graph. A marker file in the data folder records that the
+ * load was done, so a restart never loads twice.
  */
 final class OntologyLoader {
     private static final Logger LOG = Logger.getLogger(OntologyLoader.class.getName());
     static final String MARKER = "ontologies-loaded.txt";
+    /** The named graph of an ontology file: this prefix + its path below the ontologies folder. */
+    static final String FILE_GRAPH_PREFIX = "urn:kb:file:";
     private static final Map<String, RDFFormat> FORMATS = Map.of(
             "ttl", RDFFormat.TURTLE, "owl", RDFFormat.RDFXML, "rdf", RDFFormat.RDFXML,
             "jsonld", RDFFormat.JSONLD, "nt", RDFFormat.NTRIPLES);
@@ -42,10 +50,10 @@ final class OntologyLoader {
         List<Path> files = empty ? list(ontologiesDir) : List.of();
         if (!files.isEmpty()) {
             Transactions.write(repository, conn -> {
-                for (Path f : files) load(conn, f);
+                for (Path f : files) load(conn, f, fileGraph(ontologiesDir, f));
                 return null;
             });
-            files.forEach(f -> LOG.info("loaded ontology " + f));
+            files.forEach(f -> LOG.info("loaded ontology " + f + " into graph <" + fileGraph(ontologiesDir, f) + ">"));
         }
         Files.writeString(marker, "ontologies from " + ontologiesDir.toAbsolutePath() + " loaded: "
                 + files.size() + " file(s)\n", StandardCharsets.UTF_8);
@@ -62,11 +70,21 @@ final class OntologyLoader {
         }
     }
 
-    private static void load(RepositoryConnection conn, Path file) throws IOException {
+    /** {@code <urn:kb:file:parts/cube-block.ttl>}: the file's path below the folder, '/'-separated. */
+    static IRI fileGraph(Path ontologiesDir, Path file) {
+        StringBuilder rel = new StringBuilder();
+        for (Path part : ontologiesDir.relativize(file)) {
+            if (rel.length() > 0) rel.append('/');
+            rel.append(part.toString().replace("%", "%25").replace(" ", "%20"));
+        }
+        return SimpleValueFactory.getInstance().createIRI(FILE_GRAPH_PREFIX + rel);
+    }
+
+    private static void load(RepositoryConnection conn, Path file, IRI graph) throws IOException {
         RDFFormat format = FORMATS.get(extension(file));
         if (extension(file).equals("owl") && !looksLikeXml(file)) format = RDFFormat.TURTLE;
         try (InputStream in = Files.newInputStream(file)) {
-            conn.add(in, file.toUri().toString(), format);
+            conn.add(in, file.toUri().toString(), format, graph);
         } catch (RDFParseException e) {
             throw new IOException("cannot load ontology " + file + ": " + e.getMessage(), e);
         }

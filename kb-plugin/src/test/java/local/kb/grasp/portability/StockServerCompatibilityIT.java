@@ -49,8 +49,9 @@ class StockServerCompatibilityIT {
                 RepositoryConnection local = embedded.repository().getConnection()) {
             // the configuration docker-compose's init service creates (LMDB, no inference)
             stock.createRepository("kb", Files.readString(files.root().resolveSibling("deploy").resolve("kb-repository.ttl")));
+            // as deploy/init-kb.sh loads them: each file into its graph <urn:kb:file:RELATIVE/PATH>
             for (Path file : ontologyFiles) {
-                stock.upload(Files.readString(file));
+                stock.uploadInto("urn:kb:file:" + ontologies.relativize(file).toString().replace('\\', '/'), Files.readString(file));
             }
             for (String update : files.annotationUpdates()) {
                 stock.update(files.read(update));

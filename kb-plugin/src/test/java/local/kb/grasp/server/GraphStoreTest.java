@@ -1,6 +1,8 @@
 package local.kb.grasp.server;
 
 import org.eclipse.rdf4j.model.Model;
+import org.eclipse.rdf4j.model.impl.SimpleValueFactory;
+import org.eclipse.rdf4j.model.vocabulary.XSD;
 import org.eclipse.rdf4j.rio.RDFFormat;
 import org.eclipse.rdf4j.rio.Rio;
 import org.junit.jupiter.api.AfterEach;
@@ -79,13 +81,21 @@ class GraphStoreTest {
 
     @Test
     void defaultGraph() throws Exception {
-        assertEquals(ServerFixture.ONTOLOGY_TRIPLES, get(null).size());
+        // the ontology files are loaded into graphs of their own: the default graph starts empty
+        assertEquals(0, get(null).size());
         assertEquals(204, f.post(service(null), "text/turtle", "<urn:x> <urn:y> <urn:z> .", null).statusCode());
-        assertEquals(ServerFixture.ONTOLOGY_TRIPLES + 1, get(null).size());
+        assertEquals(1, get(null).size());
         put(G, "<urn:a> <urn:p> 1 .");
         assertEquals(204, delete(null).statusCode());
         assertEquals(0, get(null).size());
-        assertEquals(1, f.size(), "the named graph survives");
+        assertEquals(ServerFixture.ONTOLOGY_TRIPLES + 1, f.size(), "the named graphs survive");
+    }
+
+    @Test
+    void anOntologyFileIsAGraph() throws Exception {
+        Model file = get("urn:kb:file:sub/b-individuals.ttl");
+        assertEquals(3, file.size());
+        assertTrue(file.contains(null, null, SimpleValueFactory.getInstance().createLiteral("2", XSD.INTEGER)));
     }
 
     @Test

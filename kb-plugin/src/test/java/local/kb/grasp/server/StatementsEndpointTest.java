@@ -11,6 +11,7 @@ import org.junit.jupiter.api.Test;
 import java.io.StringReader;
 import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
+import java.util.Set;
 
 import static local.kb.grasp.server.ServerFixture.EX;
 import static local.kb.grasp.server.ServerFixture.enc;
@@ -80,10 +81,27 @@ class StatementsEndpointTest {
                 "text/turtle", "<urn:a> <urn:b> <urn:c> , <urn:d> .", null);
         assertEquals(204, r.statusCode());
         assertEquals("2", f.get("/repositories/kb/size?context=" + enc("<urn:graph:one>"), null).body().trim());
-        assertEquals(String.valueOf(ServerFixture.ONTOLOGY_TRIPLES),
-                f.get("/repositories/kb/size?context=null", null).body().trim());
+        // the ontology files are in their own graphs (ServerFixture: 2 + 3 triples), the default graph is empty
+        assertEquals("0", f.get("/repositories/kb/size?context=null", null).body().trim());
+        assertEquals("2", f.get("/repositories/kb/size?context=" + enc("<urn:kb:file:a-classes.ttl>"), null).body().trim());
+        assertEquals("3", f.get("/repositories/kb/size?context=" + enc("<urn:kb:file:sub/b-individuals.ttl>"), null).body().trim());
         HttpResponse<String> contexts = f.get("/repositories/kb/contexts", "text/csv");
-        assertEquals("contextID\r\nurn:graph:one\r\n", contexts.body());
+        assertEquals(Set.of("urn:graph:one", "urn:kb:file:a-classes.ttl", "urn:kb:file:sub/b-individuals.ttl"),
+                Set.of(contexts.body().replaceFirst("^contextID\r\n", "").split("\r\n")));
+    }
+
+    @Test
+    void anOntologyFileIsReplacedThroughItsGraph() throws Exception {
+        // the new version of a-classes.ttl: ex:Gripper is no longer a subclass of ex:Device
+        HttpResponse<String> r = f.send(HttpRequest.newBuilder(f.uri("/repositories/kb/statements?context="
+                        + enc("<urn:kb:file:a-classes.ttl>"))).header("Content-Type", "text/turtle")
+                .PUT(HttpRequest.BodyPublishers.ofString("<" + EX + "Device> <http://www.w3.org/2000/01/rdf-schema#label> \"Gerät\"@de .")));
+        assertEquals(204, r.statusCode(), r.body());
+        assertEquals(ServerFixture.ONTOLOGY_TRIPLES - 2 + 1, f.size());
+        HttpResponse<String> devices = f.query("PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#> SELECT ?g WHERE { ?g a/rdfs:subClassOf* <"
+                + EX + "Device> }", "text/csv");
+        assertEquals("g\r\n", devices.body(), "no subclass statement is left of the old file");
+        assertEquals(3, Integer.parseInt(f.get("/repositories/kb/size?context=" + enc("<urn:kb:file:sub/b-individuals.ttl>"), null).body().trim()));
     }
 
     @Test

@@ -273,6 +273,16 @@ public final class StockRdf4jServer implements AutoCloseable {
 				.POST(HttpRequest.BodyPublishers.ofString(turtle, StandardCharsets.UTF_8)), 200, 204);
 	}
 
+	/**
+	 * Replaces a named graph of the default repository with Turtle data, as {@code deploy/init-kb.sh} loads an
+	 * ontology file ({@code PUT /repositories/{id}/statements?context=<graph>}).
+	 */
+	public void uploadInto(String graph, String turtle) {
+		send(HttpRequest.newBuilder(uri("/repositories/" + enc(repo()) + "/statements?context=" + enc("<" + graph + ">")))
+				.header("Content-Type", "text/turtle; charset=UTF-8")
+				.PUT(HttpRequest.BodyPublishers.ofString(turtle, StandardCharsets.UTF_8)), 200, 204);
+	}
+
 	/** SPARQL SELECT on the default repository; rows parsed from SPARQL/JSON results. */
 	public List<BindingSet> select(String query) {
 		return select(repo(), query);
