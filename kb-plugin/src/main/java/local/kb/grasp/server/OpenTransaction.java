@@ -113,6 +113,12 @@ final class OpenTransaction {
                 + "after it was left without requests)");
     }
 
+    /** A request that keeps the transaction alive without working on it (RDF4J's client's PING). */
+    void touch() {
+        if (ended.get()) throw ended();
+        lastUsedNanos = System.nanoTime();
+    }
+
     /** No request is running on it, and the last one ended more than {@code nanos} ago. */
     boolean idleLongerThan(long nanos) {
         return running.get() == 0 && System.nanoTime() - lastUsedNanos > nanos;

@@ -158,7 +158,10 @@ final class TransactionHandler implements AutoCloseable {
                 registry.end(txn);
                 Exchanges.noContent(ex, 204);
             }
-            case "PING" -> Exchanges.sendText(ex, 200, Long.toString(registry.timeoutSeconds() * 1000L));
+            case "PING" -> {
+                txn.touch();
+                Exchanges.sendText(ex, 200, Long.toString(registry.timeoutSeconds() * 1000L));
+            }
             default -> throw ApiException.badRequest("unknown action '" + action + "'");
         }
     }
