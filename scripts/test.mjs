@@ -7,6 +7,7 @@ import { existsSync, readFileSync, readdirSync, rmSync, statSync } from 'node:fs
 import { join, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { ensureStepImportEnv, stepImportDir } from './step-import-env.mjs';
+import { ensureVenv } from './python-venv.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const isWindows = process.platform === 'win32';
@@ -154,8 +155,36 @@ const pytest = {
   },
 };
 
+// ---- the store's protocol with Python's clients (client-tests/python): rdflib and SPARQLWrapper ----
+// against the kb-server.jar that the Maven suite built, in their own virtual environment.
+const clientTestsDir = join(root, 'client-tests', 'python');
+
+/** Counts of a pytest JUnit XML report, or null when there is none. */
+function junitCounts(report) {
+  if (!existsSync(report)) return null;
+  const tag = readFileSync(report, 'utf8').match(/<testsuite\b[^>]*>/);
+  const attr = (n) => Number(((tag ? tag[0] : '').match(new RegExp(`\\s${n}="(\\d+)"`)) || [0, 0])[1]);
+  const failed = attr('failures') + attr('errors');
+  return { passed: attr('tests') - failed - attr('skipped'), failed, skipped: attr('skipped') };
+}
+
+const pythonClients = {
+  name: 'Python clients of the store (pytest: rdflib, SPARQLWrapper)',
+  async run() {
+    const env = ensureVenv({ dir: join(clientTestsDir, '.venv'), requirements: join(clientTestsDir, 'requirements.txt'),
+      purpose: 'the Python client tests (rdflib, SPARQLWrapper)' });
+    if (!env.ok) return { passed: 0, failed: 0, skipped: 0, ok: false };
+    const report = join(clientTestsDir, 'test-results', 'pytest.xml');
+    rmSync(report, { force: true });
+    const code = await exec(env.python, ['-m', 'pytest', '.', '-q', '-p', 'no:cacheprovider', `--junitxml=${report}`],
+      { cwd: clientTestsDir });
+    const c = junitCounts(report);
+    return c ? { ...c, ok: code === 0 } : { passed: 0, failed: 0, skipped: 0, ok: false };
+  },
+};
+
 // ---- SUITES: add more here ----
-const SUITES = [maven, pytest, vitest, playwright];
+const SUITES = [maven, pythonClients, pytest, vitest, playwright];
 
 const total = { passed: 0, failed: 0, skipped: 0 };
 const broken = [];

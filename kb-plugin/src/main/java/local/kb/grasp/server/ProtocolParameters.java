@@ -37,6 +37,12 @@ final class ProtocolParameters {
 
     /** The query's dataset from {@code default-graph-uri} / {@code named-graph-uri}; null when neither is given. */
     static Dataset queryDataset(Params p) {
+        for (String update : List.of("using-graph-uri", "using-named-graph-uri", "remove-graph-uri", "insert-graph-uri")) {
+            if (p.has(update)) {
+                throw ApiException.badRequest("parameter '" + update + "' belongs to updates; a query's dataset is "
+                        + "given with 'default-graph-uri' and 'named-graph-uri'");
+            }
+        }
         List<String> dflt = p.all("default-graph-uri");
         List<String> named = p.all("named-graph-uri");
         if (dflt.isEmpty() && named.isEmpty()) return null;
@@ -53,6 +59,12 @@ final class ProtocolParameters {
      * WITH clause is an error.
      */
     static Dataset updateDataset(Params p, ParsedUpdate parsed) {
+        for (String query : List.of("default-graph-uri", "named-graph-uri")) {
+            if (p.has(query)) {
+                throw ApiException.badRequest("parameter '" + query + "' belongs to queries; an update's dataset is "
+                        + "given with 'using-graph-uri' and 'using-named-graph-uri' (SPARQL 1.1 Protocol 2.2)");
+            }
+        }
         List<String> using = p.all("using-graph-uri");
         List<String> usingNamed = p.all("using-named-graph-uri");
         List<String> remove = p.all("remove-graph-uri");

@@ -6,7 +6,6 @@ import org.eclipse.rdf4j.model.ValueFactory;
 import org.eclipse.rdf4j.model.impl.SimpleValueFactory;
 import org.eclipse.rdf4j.query.BindingSet;
 import org.eclipse.rdf4j.query.impl.MapBindingSet;
-import org.eclipse.rdf4j.query.resultio.QueryResultIO;
 import org.eclipse.rdf4j.query.resultio.TupleQueryResultFormat;
 import org.eclipse.rdf4j.query.resultio.TupleQueryResultWriter;
 import org.eclipse.rdf4j.repository.Repository;
@@ -78,7 +77,7 @@ final class RepositoryInfoHandler {
         var offer = ContentNegotiation.chooseOr406(ex.getRequestHeaders().getFirst("Accept"), Formats.TUPLE);
         TupleQueryResultFormat f = offer.value();
         ByteArrayOutputStream buf = new ByteArrayOutputStream();
-        TupleQueryResultWriter w = QueryResultIO.createTupleWriter(f, buf);
+        TupleQueryResultWriter w = Formats.tupleWriter(f, buf);
         w.startQueryResult(vars);
         for (BindingSet b : rows) w.handleSolution(b);
         w.endQueryResult();

@@ -155,6 +155,21 @@ class TransactionProtocolTest {
     }
 
     @Test
+    void aSerializableTransactionThatConflictsIsRefusedAtCommitAndCanBeRolledBack() throws Exception {
+        assertEquals(204, f.update("INSERT DATA { <urn:c:s> <urn:c:p> 1 }").statusCode());
+        URI txn = begin("transaction-setting__org.eclipse.rdf4j.common.transaction.IsolationLevel=SERIALIZABLE");
+        assertTrue(askInside(txn, "ASK { <urn:c:s> <urn:c:p> 1 }"));
+        // another client changes what the transaction read, then the transaction writes
+        assertEquals(204, f.update("DELETE DATA { <urn:c:s> <urn:c:p> 1 }").statusCode());
+        assertEquals(204, put(txn, "action=UPDATE", "application/sparql-update",
+                "INSERT { <urn:c:copy> <urn:c:p> ?o } WHERE { <urn:c:s> <urn:c:p> ?o }").statusCode());
+        HttpResponse<String> commit = put(txn, "action=COMMIT", null, null);
+        assertEquals(409, commit.statusCode(), commit.body());
+        assertEquals(204, f.send(HttpRequest.newBuilder(txn).DELETE()).statusCode());
+        assertTrue(!askOutside("ASK { <urn:c:copy> ?p ?o }"));
+    }
+
+    @Test
     void guardsHoldInsideATransaction() throws Exception {
         URI txn = begin("");
         HttpResponse<String> service = put(txn, "action=QUERY", "application/sparql-query",
