@@ -12,6 +12,7 @@ import { tmpdir } from 'node:os';
 import { join, dirname, delimiter } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { benchStore } from './bench-store.mjs';
+import { benchProtocol } from './bench-protocol.mjs';
 import { ensureStepImportEnv, stepImportDir } from './step-import-env.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -30,7 +31,7 @@ const main = 'local.kb.grasp.bench.AnnotationBenchmark';
 // 1. everything in a fresh JVM ("cold" = nothing compiled yet); 2. a second fresh JVM that first
 // runs the server's start-up warm-up, then annotates: what an operator meets after `npm start`
 // (`npm run bench -- --http-only` runs step 3 alone, `-- --store` step 4 alone, `-- --step` step 5 alone)
-const only = ['--http-only', '--store', '--step'].find((flag) => process.argv.includes(flag));
+const only = ['--http-only', '--store', '--step', '--protocol'].find((flag) => process.argv.includes(flag));
 if (!only) {
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main], root);
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main, '--after-warm-up'], root);
@@ -50,6 +51,8 @@ if (!only || only === '--store') {
 }
 // 5. the STEP import
 if (!only || only === '--step') await stepImport();
+// 6. one small request of the REST protocol, with and without TCP_NODELAY (`-- --protocol` alone)
+if (!only || only === '--protocol') await benchProtocol({ root, jar: join(plugin, 'target', 'kb-server.jar') });
 
 async function overHttp() {
   const work = mkdtempSync(join(tmpdir(), 'kb-bench-http-'));

@@ -69,8 +69,10 @@ const maven = {
   async run() {
     // stale reports of an earlier run must not be counted
     for (const dir of REPORT_DIRS.flatMap((name) => findDirs(root, name))) rmSync(dir, { recursive: true, force: true });
-    // verify = unit tests, then package (the shipped jars), then the integration tests on them
-    const code = await exec('mvn', ['-B', 'verify']);
+    // verify = unit tests, then package (the shipped jars), RDF4J's repository suite, then the integration
+    // tests on the jars. A failing test does not stop the later ones (they are counted from the reports);
+    // a build error still does.
+    const code = await exec('mvn', ['-B', 'verify', '-Dmaven.test.failure.ignore=true']);
     const c = surefireCounts();
     const failed = c.failures + c.errors;
     return { passed: c.tests - failed - c.skipped, failed, skipped: c.skipped, ok: code === 0 };

@@ -24,6 +24,7 @@ final class TransactionRegistry implements AutoCloseable {
 
     TransactionRegistry(int timeoutSeconds, int max) {
         if (timeoutSeconds < 1) throw new IllegalArgumentException("TRANSACTION_TIMEOUT_SECONDS must be >= 1");
+        if (max < 1) throw new IllegalArgumentException("MAX_TRANSACTIONS must be >= 1");
         this.timeoutSeconds = timeoutSeconds;
         this.max = max;
         this.sweeper = Executors.newSingleThreadScheduledExecutor(r -> {
