@@ -6,10 +6,12 @@ import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.JsonToken;
 import org.eclipse.rdf4j.model.Resource;
+import org.eclipse.rdf4j.model.ValueFactory;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.repository.util.RDFInserter;
 import org.eclipse.rdf4j.rio.ParserConfig;
 import org.eclipse.rdf4j.rio.RDFFormat;
+import org.eclipse.rdf4j.rio.RDFHandler;
 import org.eclipse.rdf4j.rio.RDFHandlerException;
 import org.eclipse.rdf4j.rio.RDFParseException;
 import org.eclipse.rdf4j.rio.RDFParser;
@@ -58,13 +60,39 @@ final class RdfDocuments {
     /** Adds the document's statements to the connection (in its transaction), in the given contexts. */
     static void add(RepositoryConnection conn, byte[] body, Charset charset, RDFFormat format, String base,
                     Resource... contexts) {
-        RDFParser parser = LocatingParsers.create(format, conn.getValueFactory());
-        ParserConfig config = parserConfig(!(parser instanceof LocatingParsers.Locating));
-        parser.setParserConfig(config);
+        add(conn, body, charset, format, base, false, contexts);
+    }
+
+    /**
+     * As {@link #add(RepositoryConnection, byte[], Charset, RDFFormat, String, Resource...)}; with
+     * {@code preserveNodeIds} blank nodes keep the document's labels (RDF4J's {@code preserveNodeId} parameter:
+     * its client names a blank node in one request and asks for it in the next).
+     */
+    static void add(RepositoryConnection conn, byte[] body, Charset charset, RDFFormat format, String base,
+                    boolean preserveNodeIds, Resource... contexts) {
         RDFInserter inserter = new RDFInserter(conn);
         inserter.enforceContext(contexts);
-        inserter.setPreserveBNodeIDs(config.get(BasicParserSettings.PRESERVE_BNODE_IDS));
-        parser.setRDFHandler(inserter);
+        inserter.setPreserveBNodeIDs(preserveNodeIds);
+        try {
+            parse(body, charset, format, base, preserveNodeIds, conn.getValueFactory(), inserter);
+        } catch (RDFHandlerException e) {
+            // the store refused a statement (RDFInserter wraps what the connection throws)
+            if (e.getCause() instanceof RuntimeException r) throw r;
+            throw e;
+        }
+    }
+
+    /**
+     * Parses the document into {@code handler} with the same checks as {@link #add} (a REST transaction's ADD
+     * and DELETE parse into a model first, so that a malformed body changes nothing in the transaction).
+     */
+    static void parse(byte[] body, Charset charset, RDFFormat format, String base, boolean preserveNodeIds,
+                      ValueFactory values, RDFHandler handler) {
+        RDFParser parser = LocatingParsers.create(format, values);
+        ParserConfig config = parserConfig(!(parser instanceof LocatingParsers.Locating));
+        if (preserveNodeIds) config.set(BasicParserSettings.PRESERVE_BNODE_IDS, true);
+        parser.setParserConfig(config);
+        parser.setRDFHandler(handler);
         boolean text = format.hasCharset() && !isXml(format);
         int start = text ? requireText(body, charset, format) : 0;
         try {
@@ -76,10 +104,6 @@ final class RdfDocuments {
         } catch (RDFParseException e) {
             String doc = new String(body, start, body.length - start, text ? charset : StandardCharsets.UTF_8);
             throw refusal(e, parser, format, doc);
-        } catch (RDFHandlerException e) {
-            // the store refused a statement (RDFInserter wraps what the connection throws)
-            if (e.getCause() instanceof RuntimeException r) throw r;
-            throw e;
         } catch (IOException e) {
             throw new UncheckedIOException(e); // reading bytes in memory
         }

@@ -4,6 +4,8 @@ import com.sun.net.httpserver.HttpExchange;
 import org.eclipse.rdf4j.model.IRI;
 import org.eclipse.rdf4j.model.Resource;
 import org.eclipse.rdf4j.model.Value;
+import org.eclipse.rdf4j.query.Dataset;
+import org.eclipse.rdf4j.query.parser.ParsedUpdate;
 import org.eclipse.rdf4j.query.QueryLanguage;
 import org.eclipse.rdf4j.query.Update;
 import org.eclipse.rdf4j.repository.Repository;
@@ -13,6 +15,7 @@ import org.eclipse.rdf4j.rio.RDFFormat;
 import java.io.IOException;
 import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
+import java.util.Map;
 
 /** {@code /repositories/kb/statements}: SPARQL update, RDF upload, statement export and removal. */
 final class StatementsHandler {
@@ -66,34 +69,74 @@ final class StatementsHandler {
         }
         RDFFormat format = Formats.parserFormat(type).orElseThrow(() -> Formats.unsupportedMediaType(type));
         Resource[] contexts = RdfValues.contexts(p.all("context"));
-        String base = p.first("baseURI") != null ? p.first("baseURI") : Exchanges.requestUrl(ex);
+        String base = ProtocolParameters.baseUri(p) != null ? ProtocolParameters.baseUri(p) : Exchanges.requestUrl(ex);
         Charset charset = Exchanges.charset(ex);
+        // RDF4J's client names blank nodes across requests (add(bob, …), then hasStatement(bob, …))
+        boolean preserveNodeIds = p.bool("preserveNodeId", false);
         Transactions.write(repository, conn -> {
             if (replace) conn.clear(contexts);
-            RdfDocuments.add(conn, body, charset, format, base, contexts);
+            RdfDocuments.add(conn, body, charset, format, base, preserveNodeIds, contexts);
             return null;
         });
         Exchanges.noContent(ex, 204);
     }
 
     private void update(HttpExchange ex, Params p, String update) throws IOException {
-        String base = p.first("baseURI");
-        RequestGuards.parseUpdate(update, base);
-        boolean infer = p.bool("infer", true);
-        int timeout = config.queryTimeoutSeconds();
+        UpdateRequest request = updateRequest(p, update, config.queryTimeoutSeconds());
         long start = System.nanoTime();
         try {
             Transactions.write(repository, conn -> {
-                Update u = conn.prepareUpdate(QueryLanguage.SPARQL, update, base);
-                u.setIncludeInferred(infer);
-                u.setMaxExecutionTime(timeout);
-                u.execute();
+                request.run(conn);
                 return null;
             });
         } catch (RuntimeException e) {
-            throw ErrorResponses.forUpdate(e, timeout, start);
+            // the request's own transaction: a timeout rolled everything back, and the answer says so
+            throw ErrorResponses.forUpdate(e, request.timeout(), start);
         }
         Exchanges.noContent(ex, 204);
+    }
+
+    /** A checked update request: the text and the protocol parameters that change what it does. */
+    record UpdateRequest(String update, String baseUri, boolean infer, int timeout, Dataset dataset,
+                         Map<String, Value> bindings) {
+        /** Runs the update on {@code conn} (inside the caller's transaction); failures as RDF4J throws them. */
+        void run(RepositoryConnection conn) {
+            Update u = conn.prepareUpdate(QueryLanguage.SPARQL, update, baseUri);
+            u.setIncludeInferred(infer);
+            u.setMaxExecutionTime(timeout);
+            if (dataset != null) u.setDataset(dataset);
+            bindings.forEach(u::setBinding);
+            u.execute();
+        }
+
+        /** {@link #run}, with failures as API errors (a REST transaction's update: the transaction stays open). */
+        void execute(RepositoryConnection conn) {
+            long start = System.nanoTime();
+            try {
+                run(conn);
+            } catch (RuntimeException e) {
+                throw ErrorResponses.toApi(e, timeout, start);
+            }
+        }
+    }
+
+    /** Checks an update and its parameters (400 for anything wrong or unsupported, SERVICE and LOAD refused). */
+    static UpdateRequest updateRequest(Params p, String update, int limitSeconds) {
+        ProtocolParameters.requireSparql(p);
+        String base = ProtocolParameters.baseUri(p);
+        ParsedUpdate parsed = RequestGuards.parseUpdate(update, base);
+        int timeout = limitSeconds;
+        String t = p.first("timeout");
+        if (t != null && !t.isBlank()) {
+            try {
+                int asked = Integer.parseInt(t.trim());
+                if (asked > 0 && asked < limitSeconds) timeout = asked;
+            } catch (NumberFormatException e) {
+                throw ApiException.badRequest("parameter 'timeout' must be a number of seconds");
+            }
+        }
+        return new UpdateRequest(update, base, p.bool("infer", true), timeout,
+                ProtocolParameters.updateDataset(p, parsed), ProtocolParameters.bindings(p));
     }
 
     private void delete(HttpExchange ex, Params p) throws IOException {
