@@ -102,7 +102,11 @@ test('STEP upload: a block with a hole and a pocket is converted, drawn, annotat
   await page.getByTestId('gripper-select').selectOption(SCHUNK);
   await expect(page.getByTestId('status')).toHaveText('10 valid matches (1 invalid)', { timeout: 60_000 });
   await expect(page.getByTestId('match')).toHaveCount(10);
+  // ranked by the plan, the first match is an executable one (the bore's is not: the fingers would hit the
+  // part and the table), drawn with the gripper at its best pose and its faces and pads in orange
+  await page.getByRole('button', { name: 'By feasibility score' }).click();
   await page.getByTestId('match').first().click();
+  await expect(page.getByTestId('executable')).toBeVisible({ timeout: 60_000 });
   await rendered(page);
   await page.waitForFunction(() => !document.querySelector('.progress'));
   await page.waitForTimeout(500);

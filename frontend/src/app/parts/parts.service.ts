@@ -2,7 +2,7 @@ import { Injectable, inject } from '@angular/core';
 import { KbError, endPosition } from '../sparql/kb-error';
 import { KnowledgeBase } from '../sparql/knowledge-base.service';
 import { QueryFiles } from '../sparql/query-files.service';
-import { appendValues, bool, fillValues, iri, literal, localName, num, replaceIri, str } from '../sparql/sparql-text';
+import { SparqlResults, appendValues, bool, fillValues, iri, literal, localName, num, replaceIri, str } from '../sparql/sparql-text';
 import { isStepFile } from '../step-import/step-answer';
 import { StepImport } from '../step-import/step-import.service';
 
@@ -60,13 +60,26 @@ export interface PreparedFile {
   namespace?: string;
 }
 
+/** An upload waiting for its checks (see PartsService.stage). */
+interface Staging {
+  /** the named graph the file goes into */
+  graph: string;
+  add(onProgress?: (fraction: number) => void): Promise<void>;
+  query(text: string, what: string): Promise<SparqlResults>;
+  update(text: string, what: string): Promise<void>;
+  /** the upload is kept (commit, or the move into the default graph) */
+  keep(): Promise<void>;
+  /** the upload is dropped; never fails */
+  drop(): Promise<void>;
+}
+
 /** The first stage of an upload, by file: a STEP file is converted, RDF is taken as it is. */
 export function firstStage(fileName: string): string {
   return isStepFile(fileName) ? 'Converting the STEP file to OntoBREP' : 'Reading the file';
 }
 
 /**
- * The part library's store operations: list, upload (via a temporary graph), delete. The
+ * The part library's store operations: list, upload (checked in a transaction), delete. The
  * list is kept for a moment, so the Annotator and the Planner opened from it know a part's
  * label and annotated flag without asking again.
  */
@@ -125,12 +138,13 @@ export class PartsService {
   }
 
   /**
-   * Uploads a file (RDF, or STEP converted first) into a temporary named graph, checks that it
-   * holds an OntoBREP part that is not in the store yet, then moves it into the default graph;
-   * otherwise drops the graph (store unchanged). A converted STEP file that is already in the
-   * store (its namespace is) is refused before anything is sent to the store. `replace: true`
-   * first deletes the parts of the file that are already in the store (their conditions and
-   * flags go with them).
+   * Uploads a file (RDF, or STEP converted first) into a graph of its own inside a store transaction,
+   * checks there that it holds OntoBREP parts that are not in the store yet, then commits; otherwise
+   * rolls back (store unchanged, nothing was ever visible to others). The file is written once. A store
+   * without REST transactions gets the older way: a temporary graph, checked, then moved into the
+   * default graph (parts/accept-upload.ru) or dropped. A converted STEP file that is already in the
+   * store (its namespace is) is refused before anything is sent to the store. `replace: true` first
+   * deletes the parts of the file that are already in the store (their conditions and flags go with them).
    */
   async upload(file: Blob, fileName: string, onProgress: (p: UploadProgress) => void, options: { replace?: boolean; prepared?: PreparedFile } = {}): Promise<UploadResult> {
     const steps = options.replace ? 5 : 4;
@@ -146,20 +160,16 @@ export class PartsService {
     const warnings = prepared.warnings;
     const sameFile = prepared.namespace ? await this.inNamespace(prepared.namespace) : [];
     if (sameFile.length && !options.replace) return { status: 'exists', parts: sameFile, existing: sameFile, warnings, prepared };
-    // the shapes in the store before this upload (the temporary graph is part of the default graph of many stores)
+    // the shapes in the store before this upload (the upload's graph is part of the default graph of many stores)
     const before = this.kb.query(await this.files.get('parts/shaped-objects.rq'), 'Reading the store')
       .then((r) => new Set(r.results.bindings.map((b) => str(b, 'object')!)));
-    const graph = `urn:upload:${crypto.randomUUID()}`;
     stage('Uploading', 0);
     const stored = await before;
+    let staging = await this.stage(prepared);
     try {
-      await this.kb.upload(prepared.body, prepared.contentType, graph, (f) => stage('Uploading', f, false));
-    } catch (e) {
-      throw await this.withEndPosition(e, prepared.body);
-    }
-    try {
+      await staging.add((f) => stage('Uploading', f, false));
       stage('Checking the file for OntoBREP parts');
-      const r = await this.kb.query(appendValues(await this.files.get('parts/uploaded-objects.rq'), '?graph', [iri(graph)]), 'Checking the upload');
+      const r = await staging.query(appendValues(await this.files.get('parts/uploaded-objects.rq'), '?graph', [iri(staging.graph)]), 'Checking the upload');
       const parts = r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0)
         .map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!) }));
       if (parts.length === 0) {
@@ -168,24 +178,53 @@ export class PartsService {
       // the file's parts that are stored, and whatever else of the same converted file is (never a mix of both)
       const existing = [...parts.filter((p) => stored.has(p.iri)), ...sameFile.filter((p) => !parts.some((q) => q.iri === p.iri))];
       if (existing.length && !options.replace) {
-        await this.discard(graph);
+        await staging.drop();
         return { status: 'exists', parts, existing, warnings, prepared };
       }
       if (existing.length) {
         stage('Removing the stored version');
-        // the stored copy goes first; then the file is sent again, since deleting reaches into every graph
-        await this.discard(graph);
-        for (const p of existing) await this.delete(p.iri);
-        await this.kb.upload(prepared.body, prepared.contentType, graph);
+        // deleting reaches into every graph, the file's too: the stored copy goes first, then the file again
+        await staging.drop();
+        staging = await this.stage(prepared);
+        for (const p of existing) await staging.update(fillValues(await this.files.get('parts/delete.ru'), '?object', [iri(p.iri)]), 'Deleting the stored version');
+        await staging.add();
       }
       stage('Adding the part to the store');
-      await this.kb.update(replaceIri(await this.files.get('parts/accept-upload.ru'), UPLOAD_PLACEHOLDER, graph), 'Adding the part');
+      await staging.keep();
       this.cached = undefined;
       return { status: 'added', parts, warnings };
     } catch (e) {
-      await this.discard(graph);
+      await staging.drop();
       throw e;
     }
+  }
+
+  /** Where an upload waits for its checks: a store transaction, or a temporary graph on a store without them. */
+  private async stage(prepared: PreparedFile): Promise<Staging> {
+    const withPosition = (e: unknown) => this.withEndPosition(e, prepared.body);
+    const txn = await this.kb.begin('Starting the upload');
+    if (txn) {
+      // the graph stays the file's (as each ontology file has its own): nothing needs moving after the checks
+      const graph = `urn:kb:upload:${crypto.randomUUID()}`;
+      return {
+        graph,
+        add: (onProgress) => txn.add(prepared.body, prepared.contentType, graph, onProgress).catch(async (e) => { throw await withPosition(e); }),
+        query: (text, what) => txn.query(text, what),
+        update: (text, what) => txn.update(text, what),
+        keep: () => txn.commit('Adding the part'),
+        drop: () => txn.rollback(),
+      };
+    }
+    const graph = `urn:upload:${crypto.randomUUID()}`;
+    const fill = async (file: string) => replaceIri(await this.files.get(file), UPLOAD_PLACEHOLDER, graph);
+    return {
+      graph,
+      add: (onProgress) => this.kb.upload(prepared.body, prepared.contentType, graph, onProgress).catch(async (e) => { throw await withPosition(e); }),
+      query: (text, what) => this.kb.query(text, what),
+      update: (text, what) => this.kb.update(text, what),
+      keep: async () => this.kb.update(await fill('parts/accept-upload.ru'), 'Adding the part'),
+      drop: () => this.discard(graph),
+    };
   }
 
   /** "Unexpected end of file" without a position: the end of the file is the position. */

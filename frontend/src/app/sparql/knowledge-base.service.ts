@@ -48,20 +48,35 @@ export class KnowledgeBase implements Sparql {
   /** Uploads RDF into a named graph (`context`), reporting upload progress 0..1. */
   upload(body: Blob | string, contentType: string, context: string, onProgress?: (fraction: number) => void): Promise<void> {
     const url = `${this.url}/statements?context=${encodeURIComponent(`<${context}>`)}`;
-    return new Promise((resolve, reject) => {
-      const xhr = new XMLHttpRequest();
-      xhr.open('POST', url);
-      xhr.setRequestHeader('Content-Type', contentType);
-      xhr.setRequestHeader('Accept', 'application/json');
-      xhr.timeout = TIMEOUT_MS;
-      xhr.upload.onprogress = (e) => e.lengthComputable && onProgress?.(e.loaded / e.total);
-      xhr.onload = () => xhr.status >= 200 && xhr.status < 300
-        ? resolve()
-        : reject(KbError.fromResponse(xhr.status, xhr.responseText, 'Upload'));
-      xhr.onerror = () => reject(KbError.unreachable(this.url, 'Upload'));
-      xhr.ontimeout = () => reject(new KbError('Upload timed out', 503));
-      xhr.send(body);
-    });
+    return sendWithProgress('POST', url, body, contentType, this.url, onProgress);
+  }
+
+  /**
+   * Begins a transaction of the RDF4J REST protocol (`POST …/transactions`, as RDF4J Server and GraphDB
+   * have it): what it adds, changes and asks stays its own until `commit`, so an upload is written once and
+   * checked before anyone sees it. `null` when the store has no such transactions, or does not let this
+   * page read where the transaction is (a store on another origin must expose `Location` via CORS).
+   */
+  async begin(what = 'Starting a transaction'): Promise<StoreTransaction | null> {
+    let r: Response;
+    try {
+      r = await this.send(`${this.url}/transactions`, { method: 'POST' }, what);
+    } catch (e) {
+      if (e instanceof KbError && [404, 405, 501].includes(e.status)) return null;
+      throw e;
+    }
+    const location = r.headers.get('Location');
+    if (!location) return null;
+    return new StoreTransaction(this.sameOriginPath(new URL(location, new URL(this.url, document.baseURI))), this.url,
+      (url, init, w) => this.send(url, init, w));
+  }
+
+  /**
+   * The transaction's URL as this page should call it: a store configured as a same-origin path (the
+   * default, also behind the dev server's proxy) gets the path, whatever host the server put in `Location`.
+   */
+  private sameOriginPath(location: URL): string {
+    return this.url.startsWith('/') ? location.pathname + location.search : location.href;
   }
 
   private async send(url: string, init: RequestInit, what: string): Promise<Response> {
@@ -79,4 +94,74 @@ export class KnowledgeBase implements Sparql {
     if (!r.ok) throw KbError.fromResponse(r.status, await r.text(), what);
     return r;
   }
+}
+
+type Send = (url: string, init: RequestInit, what: string) => Promise<Response>;
+
+/** One open transaction of the store (see {@link KnowledgeBase.begin}); end it with commit or rollback. */
+export class StoreTransaction {
+  private ended = false;
+
+  constructor(readonly url: string, private readonly storeUrl: string, private readonly send: Send) {}
+
+  /** Adds RDF into a named graph (`action=ADD`), reporting upload progress 0..1. */
+  add(body: Blob | string, contentType: string, context: string, onProgress?: (fraction: number) => void): Promise<void> {
+    return sendWithProgress('PUT', this.action('ADD', `&context=${encodeURIComponent(`<${context}>`)}`), body, contentType,
+      this.storeUrl, onProgress);
+  }
+
+  /** A SELECT that sees the transaction's own changes. */
+  async query(text: string, what = 'Query'): Promise<SparqlResults> {
+    const r = await this.send(this.action('QUERY'), {
+      method: 'POST',
+      headers: { 'Content-Type': 'application/x-www-form-urlencoded', Accept: 'application/sparql-results+json' },
+      body: new URLSearchParams({ query: text }),
+    }, what);
+    return (await r.json()) as SparqlResults;
+  }
+
+  async update(text: string, what = 'Update'): Promise<void> {
+    await this.send(this.action('UPDATE'), {
+      method: 'PUT', headers: { 'Content-Type': 'application/sparql-update', Accept: 'application/json' }, body: text,
+    }, what);
+  }
+
+  async commit(what = 'Saving'): Promise<void> {
+    this.ended = true;
+    await this.send(this.action('COMMIT'), { method: 'PUT', headers: { Accept: 'application/json' } }, what);
+  }
+
+  /** Rolls back; never fails (the store drops a transaction left open after its time-out anyway). */
+  async rollback(): Promise<void> {
+    if (this.ended) return;
+    this.ended = true;
+    try {
+      await this.send(this.url, { method: 'DELETE' }, 'Rolling back');
+    } catch {
+      /* the error that led here matters more */
+    }
+  }
+
+  private action(name: string, more = ''): string {
+    return `${this.url}${this.url.includes('?') ? '&' : '?'}action=${name}${more}`;
+  }
+}
+
+/** An XMLHttpRequest (fetch reports no upload progress) with the store's error handling. */
+function sendWithProgress(method: string, url: string, body: Blob | string, contentType: string, storeUrl: string,
+                          onProgress?: (fraction: number) => void): Promise<void> {
+  return new Promise((resolve, reject) => {
+    const xhr = new XMLHttpRequest();
+    xhr.open(method, url);
+    xhr.setRequestHeader('Content-Type', contentType);
+    xhr.setRequestHeader('Accept', 'application/json');
+    xhr.timeout = TIMEOUT_MS;
+    xhr.upload.onprogress = (e) => e.lengthComputable && onProgress?.(e.loaded / e.total);
+    xhr.onload = () => xhr.status >= 200 && xhr.status < 300
+      ? resolve()
+      : reject(KbError.fromResponse(xhr.status, xhr.responseText, 'Upload'));
+    xhr.onerror = () => reject(KbError.unreachable(storeUrl, 'Upload'));
+    xhr.ontimeout = () => reject(new KbError('Upload timed out', 503));
+    xhr.send(body);
+  });
 }

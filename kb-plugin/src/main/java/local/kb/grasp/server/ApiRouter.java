@@ -129,6 +129,8 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
         ex.getResponseHeaders().add("Vary", "Origin");
         if (origin == null || !(corsOrigins.contains(origin) || corsOrigins.contains("*"))) return false;
         ex.getResponseHeaders().set("Access-Control-Allow-Origin", origin);
+        // a GUI on another origin reads where the transaction it began lives (POST …/transactions → 201 Location)
+        ex.getResponseHeaders().set("Access-Control-Expose-Headers", "Location");
         return true;
     }
 }

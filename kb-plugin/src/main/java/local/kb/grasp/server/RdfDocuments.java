@@ -6,6 +6,7 @@ import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.JsonToken;
 import org.eclipse.rdf4j.model.Resource;
+import org.eclipse.rdf4j.model.Statement;
 import org.eclipse.rdf4j.model.ValueFactory;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.repository.util.RDFInserter;
@@ -15,6 +16,8 @@ import org.eclipse.rdf4j.rio.RDFHandler;
 import org.eclipse.rdf4j.rio.RDFHandlerException;
 import org.eclipse.rdf4j.rio.RDFParseException;
 import org.eclipse.rdf4j.rio.RDFParser;
+import org.eclipse.rdf4j.rio.Rio;
+import org.eclipse.rdf4j.rio.helpers.AbstractRDFHandler;
 import org.eclipse.rdf4j.rio.helpers.BasicParserSettings;
 import org.eclipse.rdf4j.rio.jsonld.JSONLDSettings;
 
@@ -88,6 +91,21 @@ final class RdfDocuments {
      */
     static void parse(byte[] body, Charset charset, RDFFormat format, String base, boolean preserveNodeIds,
                       ValueFactory values, RDFHandler handler) {
+        // RDF4J's client sends gzip and zip files as they are (RepositoryConnection.add unpacks them)
+        if (CompressedDocuments.isGzip(body)) body = CompressedDocuments.gunzip(body);
+        if (CompressedDocuments.isZip(body)) {
+            handler.startRDF();
+            RDFHandler entries = new AbstractRDFHandler() {
+                @Override public void handleStatement(Statement st) { handler.handleStatement(st); }
+                @Override public void handleNamespace(String prefix, String uri) { handler.handleNamespace(prefix, uri); }
+            };
+            for (CompressedDocuments.Entry e : CompressedDocuments.unzip(body)) {
+                RDFFormat entryFormat = Rio.getParserFormatForFileName(e.name()).orElse(format);
+                parse(e.bytes(), charset, entryFormat, base, preserveNodeIds, values, entries);
+            }
+            handler.endRDF();
+            return;
+        }
         RDFParser parser = LocatingParsers.create(format, values);
         ParserConfig config = parserConfig(!(parser instanceof LocatingParsers.Locating));
         if (preserveNodeIds) config.set(BasicParserSettings.PRESERVE_BNODE_IDS, true);
@@ -157,7 +175,7 @@ final class RdfDocuments {
             out.clear();
             if (result.isError()) {
                 int bad = body[in.position()] & 0xff;
-                throw new ApiException(400, "malformed RDF: the document is not " + charset.name() + " text (byte 0x"
+                throw new ApiException(400, ErrorResponses.MALFORMED_DATA, "malformed RDF: the document is not " + charset.name() + " text (byte 0x"
                         + String.format(Locale.ROOT, "%02X", bad) + "); " + format.getName() + " is read as "
                         + charset.name() + (charset.equals(StandardCharsets.UTF_8)
                         ? " (declare another charset in the Content-Type if the file has one)" : ""), line, column);
@@ -204,7 +222,7 @@ final class RdfDocuments {
             message = "remote JSON-LD contexts are not loaded (the server fetches no URLs): put the @context into the "
                     + "document";
         }
-        return new ApiException(400, "malformed RDF: " + message, line, column);
+        return new ApiException(400, ErrorResponses.MALFORMED_DATA, "malformed RDF: " + message, line, column);
     }
 
     /**

@@ -4,12 +4,9 @@ import com.sun.net.httpserver.HttpExchange;
 import org.eclipse.rdf4j.common.transaction.IsolationLevel;
 import org.eclipse.rdf4j.common.transaction.IsolationLevels;
 import org.eclipse.rdf4j.model.IRI;
-import org.eclipse.rdf4j.model.Model;
-import org.eclipse.rdf4j.model.Namespace;
 import org.eclipse.rdf4j.model.Resource;
 import org.eclipse.rdf4j.model.Statement;
 import org.eclipse.rdf4j.model.Value;
-import org.eclipse.rdf4j.model.impl.LinkedHashModel;
 import org.eclipse.rdf4j.model.impl.SimpleValueFactory;
 import org.eclipse.rdf4j.model.vocabulary.RDF4J;
 import org.eclipse.rdf4j.model.vocabulary.SESAME;
@@ -21,7 +18,9 @@ import org.eclipse.rdf4j.sail.SailConflictException;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
 import java.util.Locale;
+import java.util.Map;
 
 /**
  * The RDF4J REST transaction protocol (what {@code HTTPRepository} uses for {@code begin}/{@code commit}, and
@@ -174,13 +173,13 @@ final class TransactionHandler implements AutoCloseable {
 
     /** ADD: the body's RDF is parsed completely first, so that malformed data adds nothing to the transaction. */
     private void add(HttpExchange ex, Params p, OpenTransaction txn) throws IOException {
-        Model model = parseBody(ex, p);
+        StatementCollector parsed = parseBody(ex, p);
         Resource[] contexts = RdfValues.contexts(p.all("context"));
         txn.run(conn -> {
-            for (Namespace ns : model.getNamespaces()) {
-                if (conn.getNamespace(ns.getPrefix()) == null) conn.setNamespace(ns.getPrefix(), ns.getName());
+            for (Map.Entry<String, String> ns : parsed.getNamespaces().entrySet()) {
+                if (conn.getNamespace(ns.getKey()) == null) conn.setNamespace(ns.getKey(), ns.getValue());
             }
-            conn.add(model, contexts);
+            conn.add(parsed.getStatements(), contexts);
             return null;
         });
         Exchanges.noContent(ex, 200);
@@ -192,9 +191,9 @@ final class TransactionHandler implements AutoCloseable {
      * graph, one in {@code rdf4j:nil} (or {@code sesame:nil}) from the default graph only.
      */
     private void remove(HttpExchange ex, Params p, OpenTransaction txn) throws IOException {
-        Model model = parseBody(ex, p);
+        StatementCollector parsed = parseBody(ex, p);
         txn.run(conn -> {
-            for (Statement st : model) {
+            for (Statement st : parsed.getStatements()) {
                 Resource s = SESAME.WILDCARD.equals(st.getSubject()) ? null : st.getSubject();
                 IRI pr = SESAME.WILDCARD.equals(st.getPredicate()) ? null : st.getPredicate();
                 Value o = SESAME.WILDCARD.equals(st.getObject()) ? null : st.getObject();
@@ -212,17 +211,18 @@ final class TransactionHandler implements AutoCloseable {
         Exchanges.noContent(ex, 200);
     }
 
-    private Model parseBody(HttpExchange ex, Params p) throws IOException {
+    /** The body's statements in a list (a GUI upload of 300,000 statements: an indexed model cost seconds). */
+    private StatementCollector parseBody(HttpExchange ex, Params p) throws IOException {
         String type = Exchanges.mediaType(ex);
         RDFFormat format = Formats.parserFormat(type).orElseThrow(() -> Formats.unsupportedMediaType(type));
         byte[] body = Exchanges.readBody(ex, config.maxBodyBytes());
         String base = ProtocolParameters.baseUri(p) != null ? ProtocolParameters.baseUri(p) : Exchanges.requestUrl(ex);
-        Model model = new LinkedHashModel();
+        StatementCollector parsed = new StatementCollector(new ArrayList<>());
         // the upload's checks (text in its charset, valid literals, no remote JSON-LD context fetched);
         // RDF4J's client names blank nodes across requests (add(bob, …), then remove(bob, …)): keep their ids
         RdfDocuments.parse(body, Exchanges.charset(ex), format, base, p.bool("preserveNodeId", false),
-                SimpleValueFactory.getInstance(), new StatementCollector(model));
-        return model;
+                SimpleValueFactory.getInstance(), parsed);
+        return parsed;
     }
 
     /** UPDATE: the update in the body (application/sparql-update) or form parameter {@code update}. */

@@ -37,7 +37,9 @@ class BadInputTest {
     /** The store is as the fixture loaded it (the test methods share one server and must leave it so). */
     private static void assertUnchanged() throws Exception {
         assertEquals(ServerFixture.ONTOLOGY_TRIPLES, f.size());
-        assertEquals("false", f.query("ASK { GRAPH ?g { ?s ?p ?o } }", "text/plain").body().trim(), "no named graph");
+        // no graph besides the ontology files' own (each file is loaded into <urn:kb:file:PATH>)
+        assertEquals("false", f.query("ASK { GRAPH ?g { ?s ?p ?o } FILTER(!STRSTARTS(STR(?g), 'urn:kb:file:')) }",
+                "text/plain").body().trim(), "no named graph but the ontology files'");
     }
 
     /** 400, JSON with the position in its fields (and not in the message), the store unchanged. */
@@ -214,7 +216,8 @@ class BadInputTest {
         assertEquals(400, text.statusCode());
         assertTrue(text.headers().firstValue("Content-Type").orElse("").startsWith("text/plain"));
         assertEquals(1, text.body().split("line", -1).length - 1, "one position: " + text.body());
-        assertTrue(text.body().matches("malformed RDF: .+ \\(line 1, column \\d+\\)\n"), text.body());
+        // the text form starts with RDF4J's error type, so that RDF4J's client raises an RDFParseException
+        assertTrue(text.body().matches("MALFORMED DATA: malformed RDF: .+ \\(line 1, column \\d+\\)\n"), text.body());
         assertFalse(text.body().contains("["), text.body());
 
         // RDF4J's N-Triples parser names a character code as the column ("column 103" for a 'g'): the real one is 17
