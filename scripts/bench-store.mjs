@@ -1,8 +1,9 @@
 // The store's write paths over HTTP against kb-server.jar (docs/benchmarks.md, "Store operations"),
 // with the requests the GUI sends: clearing a noGrasp flag and deleting a part, in a store of the
 // 6 demo parts and again with 50 parts (and 20 concurrent readers), so that the ratio shows whether
-// they stay flat in the store's size; and the GUI's upload of the 3,000-face prism (upload into a
-// temporary graph, check, accept) against a plain upload of the same file in the same run.
+// they stay flat in the store's size; and the GUI's upload of the 3,000-face prism (a REST
+// transaction: ADD into the file's graph, check, COMMIT) against a plain upload of the same file and
+// the older way (temporary graph, check, ADD + DROP into the default graph) in the same run.
 // Run: npm run bench -- --store   (prints its figures; asserts nothing)
 import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
@@ -113,14 +114,41 @@ export async function benchStore({ root, prismFile }) {
     const prism = readFileSync(prismFile, 'utf8');
     const renamed = (k) => prism.replaceAll('regular-prism3000.owl', `regular-prism3000-${k}.owl`)
       .replace(`grasp:RegularPrism3000 a`, `<http://example.org/bench/prism-${k}#RegularPrism3000> a`);
+    const check = (graph) => `${sparql('parts/uploaded-objects.rq')}\nVALUES ?graph { <${graph}> }`;
+    const prismPart = (k) => `http://example.org/bench/prism-${k}#RegularPrism3000`;
     const plain = await timed(() => post(`${kb}/statements`, 'text/turtle', renamed('plain')));
-    const graph = `urn:upload:bench-${Date.now()}`;
+    await deletePart(prismPart('plain'));
+    // the GUI's upload (frontend/src/app/parts/parts.service.ts): one REST transaction
     const steps = {};
-    steps.upload = await timed(() => post(`${kb}/statements?context=${encodeURIComponent(`<${graph}>`)}`, 'text/turtle', renamed('gui')));
-    steps.check = await timed(() => query(`${sparql('parts/uploaded-objects.rq')}\nVALUES ?graph { <${graph}> }`));
-    steps.accept = await timed(() => update(sparql('parts/accept-upload.ru').split('<urn:upload:the-upload>').join(`<${graph}>`)));
-    const gui = steps.upload + steps.check + steps.accept;
-    const prismDelete = await timed(() => deletePart('http://example.org/bench/prism-gui#RegularPrism3000'));
+    const graph = `urn:kb:upload:bench-${Date.now()}`;
+    let txn;
+    steps.begin = await timed(async () => {
+      const r = await fetch(`${kb}/transactions`, { method: 'POST' });
+      if (r.status !== 201) throw new Error(`begin: HTTP ${r.status} ${await r.text()}`);
+      txn = r.headers.get('Location');
+    });
+    const put = async (action, init) => {
+      const r = await fetch(`${txn}?action=${action}`, { method: 'PUT', ...init });
+      if (!r.ok) throw new Error(`${action}: HTTP ${r.status} ${await r.text()}`);
+      return r.text();
+    };
+    steps.upload = await timed(() => put(`ADD&context=${encodeURIComponent(`<${graph}>`)}`,
+      { headers: { 'Content-Type': 'text/turtle' }, body: renamed('gui') }));
+    steps.check = await timed(async () => {
+      const rows = await put('QUERY', { headers: { 'Content-Type': 'application/sparql-query', Accept: 'text/csv' }, body: check(graph) });
+      if (!rows.includes('RegularPrism3000')) throw new Error(`the check does not see the prism: ${rows}`);
+    });
+    steps.commit = await timed(() => put('COMMIT', {}));
+    const gui = steps.begin + steps.upload + steps.check + steps.commit;
+    const prismDelete = await timed(() => deletePart(prismPart('gui')));
+    // the older way, for stores without REST transactions: a temporary graph moved into the default graph
+    const old = {};
+    const temporary = `urn:upload:bench-${Date.now()}`;
+    old.upload = await timed(() => post(`${kb}/statements?context=${encodeURIComponent(`<${temporary}>`)}`, 'text/turtle', renamed('old')));
+    old.check = await timed(() => query(check(temporary)));
+    old.accept = await timed(() => update(sparql('parts/accept-upload.ru').split('<urn:upload:the-upload>').join(`<${temporary}>`)));
+    const oldTotal = old.upload + old.check + old.accept;
+    await deletePart(prismPart('old'));
 
     const f = (s) => `${s.toFixed(2)} s`;
     console.log('\n== store operations over HTTP (kb-server.jar, LMDB, no inference; medians of 5)');
@@ -128,8 +156,10 @@ export async function benchStore({ root, prismFile }) {
     console.log(`  ${bigInfo}: clear a noGrasp flag ${f(big.clearNoGrasp)} (${(big.clearNoGrasp / small.clearNoGrasp).toFixed(2)}x), `
       + `delete a part ${f(big.deletePart)} (${(big.deletePart / small.deletePart).toFixed(2)}x the small store) [targets <= 1 s, flat]`);
     console.log(`  same, with 20 concurrent readers (${reads} reads): clear a noGrasp flag ${f(loaded.clearNoGrasp)}, delete a part ${f(loaded.deletePart)}`);
-    console.log(`  GUI upload of the 3,000-face prism: ${f(gui)} (upload ${f(steps.upload)}, check ${f(steps.check)}, accept ${f(steps.accept)}); `
-      + `a plain upload of the same file ${f(plain)} (${(gui / plain).toFixed(2)}x) [target <= 15 s]; its delete ${f(prismDelete)}`);
+    console.log(`  GUI upload of the 3,000-face prism: ${f(gui)} (begin ${f(steps.begin)}, ADD ${f(steps.upload)}, check ${f(steps.check)}, `
+      + `commit ${f(steps.commit)}); a plain upload of the same file ${f(plain)} (${(gui / plain).toFixed(2)}x) [target <= 15 s]; its delete ${f(prismDelete)}`);
+    console.log(`  the older upload (temporary graph; stores without REST transactions): ${f(oldTotal)} (upload ${f(old.upload)}, `
+      + `check ${f(old.check)}, ADD + DROP ${f(old.accept)}; ${(oldTotal / plain).toFixed(2)}x the plain upload)`);
   } catch (e) {
     console.error(`server log (last lines):\n${log.split('\n').slice(-60).join('\n')}`);
     throw e;

@@ -168,7 +168,7 @@ test('11 · Settings: "Test connection" tries the URLs as typed; Save refuses wh
   await field.fill('http://127.0.0.1:7200/repositories/kb');
   await page.getByRole('button', { name: 'Save' }).click();
   await expect(page.locator('.store')).toContainText('Store: http://127.0.0.1:7200/repositories/kb');
-  await expect(page.getByRole('status')).toContainText(`STEP import: ${base()}/import/step`);
+  await expect(page.getByRole('status').filter({ hasText: /^Saved: / })).toContainText(`STEP import: ${base()}/import/step`);
   await page.getByRole('button', { name: 'Use the default' }).click();
   await expect(page.locator('.store')).toContainText('Store: /repositories/kb');
   await expect(importField).toHaveValue('');

@@ -147,7 +147,7 @@ test('bad STEP files: a readable error, nothing stored; an unreachable import po
   await page.goto(base() + '/settings');
   await page.getByLabel(/STEP import URL/).fill('http://127.0.0.1:9/import/step');
   await page.getByRole('button', { name: 'Save' }).click();
-  await expect(page.getByRole('status')).toContainText('STEP import: http://127.0.0.1:9/import/step');
+  await expect(page.getByRole('status').filter({ hasText: /^Saved: / })).toContainText('STEP import: http://127.0.0.1:9/import/step');
   await page.getByRole('link', { name: 'Parts', exact: true }).click();
   await chooseFile(page, 'block.step', block);
   await expect(error).toContainText('block.step: The STEP import at http://127.0.0.1:9/import/step is unreachable');
@@ -158,7 +158,7 @@ test('bad STEP files: a readable error, nothing stored; an unreachable import po
   await expect(page).toHaveURL(/settings/);
   await page.getByLabel(/STEP import URL/).fill('');
   await page.getByRole('button', { name: 'Save' }).click();
-  await expect(page.getByRole('status')).toContainText('STEP import: /import/step (the default)');
+  await expect(page.getByRole('status').filter({ hasText: /^Saved: / })).toContainText('STEP import: /import/step (the default)');
 });
 
 test('re-imports: the demo STEP file is refused with "replace" offered; an assembly adds all its parts and replaces them', async ({ page }) => {
@@ -250,7 +250,7 @@ test('the STEP import as its own service (beside a stock RDF4J Server): its URL 
     await page.getByRole('button', { name: 'Test connection' }).click();
     await expect(page.getByTestId('import-status')).toHaveText(`The STEP import at ${own.url} answers (not saved yet)`);
     await page.getByRole('button', { name: 'Save' }).click();
-    await expect(page.getByRole('status')).toContainText(`STEP import: ${own.url}`);
+    await expect(page.getByRole('status').filter({ hasText: /^Saved: / })).toContainText(`STEP import: ${own.url}`); // the notices of a Test connection before go with the next render
 
     await page.getByRole('link', { name: 'Parts', exact: true }).click();
     await expect(rows(page).first()).toBeVisible();
