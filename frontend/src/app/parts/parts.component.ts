@@ -114,10 +114,11 @@ export class PartsComponent implements OnInit {
         this.duplicate.set({ fileName: file.name, file, labels: labels(result.existing), existing: result.existing, prepared: result.prepared,
           step: isStepFile(file.name) });
       } else {
-        await this.refresh();
         const first = result.parts[0];
         this.added.set({ fileName: file.name, labels: labels(result.parts), iri: first.iri, label: first.label,
           iris: result.parts.map((p) => p.iri), warnings: result.warnings });
+        // the way on ("Next": the Annotator) does not wait for the list, which follows in a moment
+        void this.refresh();
       }
     } catch (e) {
       this.uploadError.set({ fileName: file.name, error: e });
