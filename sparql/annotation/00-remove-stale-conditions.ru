@@ -51,15 +51,24 @@ WHERE {
       }
       UNION
       {
-        #@restrict ?object
-        ?object smerobotics:shape ?compound .
-        ?compound cad:contains ?solid .
-        ?solid cad:boundedBy ?shell .
-        ?shell cad:contains ?face .
-        ?condition cad:contains ?face ;
-          a ?conditionClass ;
-          cad:contains ?other .
-        FILTER (?conditionClass IN (grasp:TwoParallelPlanarFacesOutwards, grasp:TwoParallelPlanarFacesInwards))
+        # the object's two-face conditions first, in a sub-select of their own: joined freely,
+        # `?condition cad:contains ?other` can be read before the class test, and the shell (which
+        # contains the face as well) then yields all its faces squared (9 million rows for a
+        # 3,000-face part, 10 s, seen when the ontologies moved into graphs of their own)
+        {
+          SELECT ?condition ?conditionClass ?face
+          WHERE {
+            #@restrict ?object
+            ?object smerobotics:shape ?compound .
+            ?compound cad:contains ?solid .
+            ?solid cad:boundedBy ?shell .
+            ?shell cad:contains ?face .
+            ?condition cad:contains ?face ;
+              a ?conditionClass .
+            FILTER (?conditionClass IN (grasp:TwoParallelPlanarFacesOutwards, grasp:TwoParallelPlanarFacesInwards))
+          }
+        }
+        ?condition cad:contains ?other .
         FILTER (STR(?face) < STR(?other))
         BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")),
             STRAFTER(STR(?conditionClass), "#"),
