@@ -31,7 +31,7 @@ const main = 'local.kb.grasp.bench.AnnotationBenchmark';
 // 1. everything in a fresh JVM ("cold" = nothing compiled yet); 2. a second fresh JVM that first
 // runs the server's start-up warm-up, then annotates: what an operator meets after `npm start`
 // (`npm run bench -- --http-only` runs step 3 alone, `-- --store` step 4 alone, `-- --step` step 5
-// alone, `-- --protocol` the protocol's small requests alone, `-- --poses-only` the pose planner's figures alone)
+// alone (the conversion and the GUI's STEP upload), `-- --protocol` the protocol's small requests alone, `-- --poses-only` the pose planner's figures alone)
 if (process.argv.includes('--poses-only')) {
   run('java', ['-Xmx4g', '-cp', classpath, `-Dproject.root=${root}`, 'local.kb.grasp.bench.PoseBenchmark'], root);
   process.exit(0);
@@ -56,8 +56,16 @@ if (!only || only === '--store') {
     rmSync(work, { recursive: true, force: true });
   }
 }
-// 5. the STEP import
-if (!only || only === '--step') await stepImport();
+// 5. the STEP import: file -> Turtle over HTTP, then a file through the GUI to annotated and drawn
+// (frontend/bench, headless chromium; the GUI's other figures: `npm run bench:gui`)
+if (!only || only === '--step') {
+  await stepImport();
+  console.log('\n== STEP import through the GUI (frontend/bench/bench.mjs, BENCH_ONLY=step)');
+  const gui = spawnSync('npm', ['--prefix', join(root, 'frontend'), 'run', 'bench'], {
+    stdio: 'inherit', env: { ...process.env, BENCH_ONLY: 'step', BENCH_STEP_ALL: process.env.BENCH_STEP_ALL ?? '0' },
+  });
+  if (gui.status !== 0) process.exit(gui.status ?? 1);
+}
 // 6. one small request of the REST protocol, with and without TCP_NODELAY (`-- --protocol` alone)
 if (!only || only === '--protocol') await benchProtocol({ root, jar: join(plugin, 'target', 'kb-server.jar') });
 
