@@ -2,7 +2,7 @@ import { expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { boxTurtle } from './parts';
 import { pixelStats } from './pixels';
-import { SCHUNK, addBox, annotate, boxFaces, deletePart, setNoGrasp } from './store';
+import { SCHUNK, addBox, annotate, boxFaces, deletePart, select, setNoGrasp } from './store';
 import { rendered } from './view';
 
 const base = () => process.env['E2E_BASE_URL']!;
@@ -190,6 +190,39 @@ test('upload a part, refuse broken and non-OntoBREP files, delete the part', asy
   await page.getByRole('button', { name: 'Delete part' }).click();
   await expect(rows).toHaveCount(n);
   await expect(page.locator('tr[data-part$="#E2ETestBox"]')).toHaveCount(0);
+});
+
+test('an upload is written once, in its own graph; a store without REST transactions gets the temporary graph', async ({ page }) => {
+  const part = 'http://kb.local/rest/kb/bd-thesis-dev.owl#E2ETxBox';
+  const graphsOf = async () => (await select(`SELECT DISTINCT ?g WHERE { GRAPH ?g { <${part}> ?p ?o } }`)).map((r) => r['g']);
+  const inDefaultGraph = async () => (await select(`SELECT (COUNT(*) AS ?n) WHERE { <${part}> ?p ?o }`))[0]['n'];
+  const leftovers = async () => (await select(`SELECT DISTINCT ?g WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), "urn:upload:") }`)).length;
+  await deletePart(part);
+  await page.goto(base() + '/parts');
+  const row = page.locator('tr[data-part$="#E2ETxBox"]');
+  const input = page.getByTestId('upload-input');
+
+  // the store's transactions: the file's statements in one graph <urn:kb:upload:…>, nothing temporary
+  await input.setInputFiles({ name: 'tx-box.ttl', mimeType: 'text/turtle', buffer: Buffer.from(boxTurtle('E2ETxBox', 'E2E transaction box')) });
+  await expect(row).toContainText('E2E transaction box');
+  const graphs = await graphsOf();
+  expect(graphs).toHaveLength(1);
+  expect(graphs[0]).toMatch(/^urn:kb:upload:[0-9a-f-]{36}$/);
+  expect(await leftovers()).toBe(0);
+  await deletePart(part);
+  expect(await graphsOf()).toEqual([]);
+
+  // a store that answers 404 to POST …/transactions (a SPARQL endpoint without RDF4J's REST
+  // transactions): the older way, a temporary graph moved into the default graph
+  await page.route('**/repositories/kb/transactions', (route) =>
+    route.request().method() === 'POST' ? route.fulfill({ status: 404, body: 'no transactions here' }) : route.continue());
+  await page.reload();
+  await input.setInputFiles({ name: 'tx-box.ttl', mimeType: 'text/turtle', buffer: Buffer.from(boxTurtle('E2ETxBox', 'E2E transaction box')) });
+  await expect(row).toContainText('E2E transaction box');
+  expect(await graphsOf()).toEqual([]);
+  expect(Number(await inDefaultGraph())).toBeGreaterThan(0);
+  expect(await leftovers()).toBe(0);
+  await deletePart(part);
 });
 
 test('store errors are shown where the user acted, never a blank screen', async ({ page }) => {

@@ -39,6 +39,23 @@ final class StatementsHandler {
     }
 
     private void export(HttpExchange ex, Params p) throws IOException {
+        export(ex, p, config.queryTimeoutSeconds(), work -> {
+            try (RepositoryConnection conn = repository.getConnection()) {
+                work.run(conn);
+            }
+        });
+    }
+
+    /** Where an export reads: a connection of its own, or an open REST transaction's. */
+    interface Reader {
+        void read(OpenTransaction.Work<Void> work) throws IOException;
+    }
+
+    /**
+     * {@code GET …/statements}, also a REST transaction's {@code action=GET}: the statements matching
+     * {@code subj}, {@code pred}, {@code obj}, {@code context}, in the RDF format the client accepts.
+     */
+    static void export(HttpExchange ex, Params p, int timeoutSeconds, Reader reader) throws IOException {
         Resource subj = RdfValues.resource("subj", p.first("subj"));
         IRI pred = RdfValues.iri("pred", p.first("pred"));
         Value obj = RdfValues.value("obj", p.first("obj"));
@@ -47,10 +64,11 @@ final class StatementsHandler {
         var offer = ContentNegotiation.chooseOr406(ex.getRequestHeaders().getFirst("Accept"), Formats.RDF);
         DeferredOutput out = new DeferredOutput(ex, Formats.contentType(offer.value(), offer.contentType()),
                 QueryHandler.BUFFER_BYTES);
-        try (RepositoryConnection conn = repository.getConnection()) {
-            QueryHandler.run(out, config.queryTimeoutSeconds(), System.nanoTime(),
+        reader.read(conn -> {
+            QueryHandler.run(out, timeoutSeconds, System.nanoTime(),
                     () -> conn.exportStatements(subj, pred, obj, infer, Formats.writer(offer.value(), out), contexts));
-        }
+            return null;
+        });
     }
 
     private void post(HttpExchange ex, Params p, boolean replace) throws IOException {

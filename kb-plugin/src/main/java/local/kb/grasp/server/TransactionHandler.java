@@ -265,19 +265,7 @@ final class TransactionHandler implements AutoCloseable {
 
     /** GET: the transaction's statements matching {@code subj}, {@code pred}, {@code obj}, {@code context}. */
     private void export(HttpExchange ex, Params p, OpenTransaction txn) throws IOException {
-        Resource subj = RdfValues.resource("subj", p.first("subj"));
-        IRI pred = RdfValues.iri("pred", p.first("pred"));
-        Value obj = RdfValues.value("obj", p.first("obj"));
-        Resource[] contexts = RdfValues.contexts(p.all("context"));
-        boolean infer = p.bool("infer", true);
-        var offer = ContentNegotiation.chooseOr406(ex.getRequestHeaders().getFirst("Accept"), Formats.RDF);
-        DeferredOutput out = new DeferredOutput(ex, Formats.contentType(offer.value(), offer.contentType()),
-                QueryHandler.BUFFER_BYTES);
-        txn.run(conn -> {
-            QueryHandler.run(out, config.queryTimeoutSeconds(), System.nanoTime(),
-                    () -> conn.exportStatements(subj, pred, obj, infer, Formats.writer(offer.value(), out), contexts));
-            return null;
-        });
+        StatementsHandler.export(ex, p, config.queryTimeoutSeconds(), txn::run);
     }
 
     int openTransactions() {
