@@ -34,7 +34,7 @@
     <!-- RDF4J: provided by a stock RDF4J Server, bundled only into the embedded server jar -->
     <dependency><groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-repository-sail</artifactId></dependency>
     <!-- The product's store: LMDB (crash-safe commits; the NativeStore cannot reopen after a kill
-         during a commit, RDF4J GH-5843). 5.2.0 is the newest served; it runs beside RDF4J 5.2.2. -->
+         during a commit, RDF4J GH-5843). 5.2.0 is the newest served, and all of RDF4J is at its version (root pom.xml). -->
     <dependency>
       <groupId>org.eclipse.rdf4j</groupId><artifactId>rdf4j-sail-lmdb</artifactId>
       <version>${rdf4j.lmdb.version}</version>
