@@ -60,6 +60,16 @@ export interface PreparedFile {
   namespace?: string;
 }
 
+const labels = new Intl.Collator('en', { numeric: true, sensitivity: 'base' });
+
+/**
+ * Parts in the order an operator reads a list: by label, numbers by value ("part 2" before
+ * "part 10", which the queries' ORDER BY, comparing text, puts the other way round), then by IRI.
+ */
+export function byLabel<T extends { iri: string; label: string }>(parts: T[]): T[] {
+  return [...parts].sort((a, b) => labels.compare(a.label, b.label) || (a.iri < b.iri ? -1 : a.iri > b.iri ? 1 : 0));
+}
+
 /** An upload waiting for its checks (see PartsService.stage). */
 interface Staging {
   /** the named graph the file goes into */
@@ -91,11 +101,11 @@ export class PartsService {
   private cached?: { at: number; parts: Promise<PartSummary[]> };
 
   async list(): Promise<PartSummary[]> {
-    const parts = this.kb.query(await this.files.get('parts/list.rq'), 'Loading the parts').then((r) => r.results.bindings.map((b) => ({
+    const parts = this.kb.query(await this.files.get('parts/list.rq'), 'Loading the parts').then((r) => byLabel(r.results.bindings.map((b) => ({
       iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!),
       faceCount: num(b, 'faceCount') ?? 0, conditionCount: num(b, 'conditionCount') ?? 0,
       annotated: bool(b, 'annotated') ?? false,
-    })));
+    }))));
     this.cached = { at: Date.now(), parts };
     parts.catch(() => (this.cached = undefined));
     return parts;
@@ -134,7 +144,7 @@ export class PartsService {
   /** The parts whose shape lives in the namespace (sparql/parts/in-namespace.rq): a converted file that is already in the store. */
   private async inNamespace(namespace: string): Promise<UploadedPart[]> {
     const r = await this.kb.query(appendValues(await this.files.get('parts/in-namespace.rq'), '?namespace', [literal(namespace)]), 'Reading the store');
-    return r.results.bindings.map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!) }));
+    return byLabel(r.results.bindings.map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!) })));
   }
 
   /**
@@ -170,8 +180,8 @@ export class PartsService {
       await staging.add((f) => stage('Uploading', f, false));
       stage('Checking the file for OntoBREP parts');
       const r = await staging.query(appendValues(await this.files.get('parts/uploaded-objects.rq'), '?graph', [iri(staging.graph)]), 'Checking the upload');
-      const parts = r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0)
-        .map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!) }));
+      const parts = byLabel(r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0)
+        .map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!) })));
       if (parts.length === 0) {
         throw new KbError(`the file is valid RDF but holds no OntoBREP part (no object with smerobotics:shape and faces); nothing was added`, 422);
       }
