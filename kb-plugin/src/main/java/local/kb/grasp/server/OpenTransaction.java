@@ -113,6 +113,18 @@ final class OpenTransaction {
                 + "after it was left without requests)");
     }
 
+    /** A request on the transaction begins: it is not idle until {@link #leave()}. */
+    void enter() {
+        running.incrementAndGet();
+        lastUsedNanos = System.nanoTime();
+    }
+
+    /** The request that {@link #enter()} began has ended. */
+    void leave() {
+        lastUsedNanos = System.nanoTime();
+        running.decrementAndGet();
+    }
+
     /** A request that keeps the transaction alive without working on it (RDF4J's client's PING). */
     void touch() {
         if (ended.get()) throw ended();

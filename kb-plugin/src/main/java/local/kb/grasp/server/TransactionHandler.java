@@ -116,6 +116,17 @@ final class TransactionHandler implements AutoCloseable {
             return;
         }
         if (!method.equals("PUT") && !method.equals("POST")) throw ApiException.methodNotAllowed(method);
+        // a request in progress keeps the transaction alive, also while its body is still arriving (a large
+        // upload over a slow network can take longer than the time-out)
+        txn.enter();
+        try {
+            act(ex, txn);
+        } finally {
+            txn.leave();
+        }
+    }
+
+    private void act(HttpExchange ex, OpenTransaction txn) throws IOException {
         Params p = new Params(Exchanges.queryParams(ex));
         String action = p.first("action");
         if (action == null || action.isBlank()) {

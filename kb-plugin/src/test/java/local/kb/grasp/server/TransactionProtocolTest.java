@@ -4,6 +4,9 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
 import java.net.URI;
 import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
@@ -201,8 +204,8 @@ class TransactionProtocolTest {
         assertEquals("405", put(txn, "action=SIZE", null, null).body().trim(), "the transaction is still usable");
     }
 
-    @Test
-    void anAbandonedTransactionIsRolledBack() throws Exception {
+    /** A server whose transactions time out after one second without a request. */
+    private void restartWithOneSecondTimeout() throws Exception {
         f.close();
         System.setProperty("TRANSACTION_TIMEOUT_SECONDS", "1");
         try {
@@ -210,6 +213,49 @@ class TransactionProtocolTest {
         } finally {
             System.clearProperty("TRANSACTION_TIMEOUT_SECONDS");
         }
+    }
+
+    @Test
+    void aBodyStillArrivingKeepsItsTransactionAlive() throws Exception {
+        restartWithOneSecondTimeout();
+        URI txn = begin("");
+        byte[] doc = "<urn:x:slow> <urn:x:p> 1 .\n".getBytes(StandardCharsets.UTF_8);
+        // one byte every 100 ms: the body takes 2.7 s to arrive, longer than the time-out of 1 s
+        InputStream slow = new InputStream() {
+            int next;
+
+            @Override
+            public int read() throws IOException {
+                if (next == doc.length) return -1;
+                try {
+                    Thread.sleep(100);
+                } catch (InterruptedException e) {
+                    throw new IOException(e);
+                }
+                return doc[next++];
+            }
+
+            @Override
+            public int read(byte[] b, int off, int len) throws IOException {
+                // one byte per read, so that the client sends each as it comes (InputStream's own
+                // read(byte[]) would wait for the whole document before anything is sent)
+                int c = read();
+                if (c < 0) return -1;
+                b[off] = (byte) c;
+                return 1;
+            }
+        };
+        HttpRequest add = HttpRequest.newBuilder(URI.create(txn + "?action=ADD")).timeout(Duration.ofSeconds(60))
+                .header("Content-Type", "text/turtle").PUT(HttpRequest.BodyPublishers.ofInputStream(() -> slow)).build();
+        HttpResponse<String> r = f.http.send(add, HttpResponse.BodyHandlers.ofString());
+        assertEquals(200, r.statusCode(), r.body());
+        assertEquals(200, put(txn, "action=COMMIT", null, null).statusCode());
+        assertTrue(askOutside("ASK { <urn:x:slow> <urn:x:p> 1 }"));
+    }
+
+    @Test
+    void anAbandonedTransactionIsRolledBack() throws Exception {
+        restartWithOneSecondTimeout();
         long before = f.size();
         URI txn = begin("");
         assertEquals("1000", put(txn, "action=PING", null, null).body().trim(), "PING answers the timeout in ms");
