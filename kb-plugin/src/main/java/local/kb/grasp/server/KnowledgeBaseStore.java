@@ -30,6 +30,8 @@ import java.util.logging.Logger;
 public final class KnowledgeBaseStore {
     private static final Logger LOG = Logger.getLogger(KnowledgeBaseStore.class.getName());
     static final String TRIPLE_INDEXES = "spoc,posc,ospc,cspo";
+    /** The initial size of LMDB's value and triple maps (see {@link #lmdb}). */
+    static final long MAP_BYTES = 1L << 30;
     /** The Part library uploads into {@code <urn:upload:uuid>} and moves the file out after its checks. */
     static final String UPLOAD_GRAPH_PREFIX = "urn:upload:";
 
@@ -48,6 +50,12 @@ public final class KnowledgeBaseStore {
     static LmdbStore lmdb(Path directory) {
         LmdbStoreConfig config = new LmdbStoreConfig(TRIPLE_INDEXES);
         config.setForceSync(true);
+        // LMDB's map is address space, not disk: the files grow with the data either way. Starting at
+        // RDF4J's 10 MiB, a large upload's commit stops to grow the maps step by step (242,000
+        // statements into a fresh store: commit 0.8-1.4 s, with 1 GiB maps 0.4-0.5 s; over HTTP
+        // 0.75-1.4 s against 1.1-2.1 s). RDF4J still grows them beyond that.
+        config.setValueDBSize(MAP_BYTES);
+        config.setTripleDBSize(MAP_BYTES);
         return new LmdbStore(directory.toFile(), config);
     }
 
