@@ -152,14 +152,7 @@ public final class KnowledgeBaseServer implements AutoCloseable {
     }
 
     public static void main(String[] args) {
-        StoreConfig config;
-        try {
-            config = StoreConfig.fromEnvironment();
-        } catch (IllegalArgumentException e) {
-            System.err.println("Invalid configuration: " + e.getMessage());
-            System.exit(2);
-            return;
-        }
+        StoreConfig config = StoreConfig.fromEnvironmentOrExit();
         KnowledgeBaseServer server;
         try {
             server = start(config);

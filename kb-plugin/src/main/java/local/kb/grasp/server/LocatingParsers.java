@@ -14,6 +14,7 @@ import org.eclipse.rdf4j.rio.trig.TriGParser;
 import org.eclipse.rdf4j.rio.turtle.TurtleParser;
 
 import java.io.IOException;
+import java.util.function.Supplier;
 
 /**
  * RDF4J's text parsers, made to say where an error lies. RDF4J's Turtle and TriG parsers know the line only, and
@@ -79,6 +80,31 @@ final class LocatingParsers {
         int errorOffset() {
             return failedLiteral >= 0 ? failedLiteral : offset;
         }
+
+        /** The parser's value, with where it starts known while it is read (a literal that fails points there). */
+        Value value(ValueReading reading) throws IOException {
+            int outer = enterValue();
+            try {
+                return reading.read();
+            } finally {
+                valueStart = outer;
+            }
+        }
+
+        /** The literal the parser makes, once its label is checked against its datatype (null: no datatype). */
+        Literal literal(String label, CoreDatatype datatype, IRI iri, Supplier<Literal> create) {
+            try {
+                if (iri != null) verify(label, datatype, iri);
+                return create.get();
+            } catch (RDFParseException e) {
+                failedLiteral = valueStart;
+                throw e;
+            }
+        }
+    }
+
+    private interface ValueReading {
+        Value read() throws IOException;
     }
 
     static final class Turtle extends TurtleParser implements Locating {
@@ -107,34 +133,19 @@ final class LocatingParsers {
 
         @Override
         protected Value parseValue() throws IOException {
-            int outer = at.enterValue();
-            try {
-                return super.parseValue();
-            } finally {
-                at.valueStart = outer;
-            }
+            return at.value(super::parseValue);
         }
 
         @Override
         protected Literal createLiteral(String label, String lang, IRI datatype, long line, long column) {
-            try {
-                if (datatype != null) verify(label, CoreDatatype.from(datatype), datatype);
-                return super.createLiteral(label, lang, datatype, line, column);
-            } catch (RDFParseException e) {
-                at.failedLiteral = at.valueStart;
-                throw e;
-            }
+            return at.literal(label, datatype == null ? null : CoreDatatype.from(datatype), datatype,
+                    () -> super.createLiteral(label, lang, datatype, line, column));
         }
 
         @Override
         protected Literal createLiteral(String label, String lang, CoreDatatype datatype, long line, long column) {
-            try {
-                if (datatype != null) verify(label, datatype, datatype.getIri());
-                return super.createLiteral(label, lang, datatype, line, column);
-            } catch (RDFParseException e) {
-                at.failedLiteral = at.valueStart;
-                throw e;
-            }
+            return at.literal(label, datatype, datatype == null ? null : datatype.getIri(),
+                    () -> super.createLiteral(label, lang, datatype, line, column));
         }
 
         @Override
@@ -170,34 +181,19 @@ final class LocatingParsers {
 
         @Override
         protected Value parseValue() throws IOException {
-            int outer = at.enterValue();
-            try {
-                return super.parseValue();
-            } finally {
-                at.valueStart = outer;
-            }
+            return at.value(super::parseValue);
         }
 
         @Override
         protected Literal createLiteral(String label, String lang, IRI datatype, long line, long column) {
-            try {
-                if (datatype != null) verify(label, CoreDatatype.from(datatype), datatype);
-                return super.createLiteral(label, lang, datatype, line, column);
-            } catch (RDFParseException e) {
-                at.failedLiteral = at.valueStart;
-                throw e;
-            }
+            return at.literal(label, datatype == null ? null : CoreDatatype.from(datatype), datatype,
+                    () -> super.createLiteral(label, lang, datatype, line, column));
         }
 
         @Override
         protected Literal createLiteral(String label, String lang, CoreDatatype datatype, long line, long column) {
-            try {
-                if (datatype != null) verify(label, datatype, datatype.getIri());
-                return super.createLiteral(label, lang, datatype, line, column);
-            } catch (RDFParseException e) {
-                at.failedLiteral = at.valueStart;
-                throw e;
-            }
+            return at.literal(label, datatype, datatype == null ? null : datatype.getIri(),
+                    () -> super.createLiteral(label, lang, datatype, line, column));
         }
 
         @Override

@@ -66,14 +66,7 @@ public final class StoreBackup {
             System.err.println("usage: StoreBackup export|restore FILE   (DATA_DIR says which store; the server must be stopped)");
             System.exit(2);
         }
-        StoreConfig config;
-        try {
-            config = StoreConfig.fromEnvironment();
-        } catch (IllegalArgumentException e) {
-            System.err.println("Invalid configuration: " + e.getMessage());
-            System.exit(2);
-            return;
-        }
+        StoreConfig config = StoreConfig.fromEnvironmentOrExit();
         Path file = Path.of(args[1]);
         Path store = config.dataDir().resolve(StoreConfig.REPOSITORY_ID);
         if (args[0].equals("export") && !Files.isDirectory(store)) {

@@ -44,6 +44,17 @@ public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDi
         allowedHosts = Set.copyOf(allowedHosts);
     }
 
+    /** {@link #fromEnvironment()} for a command's {@code main}: a bad setting is one line on stderr and exit code 2. */
+    static StoreConfig fromEnvironmentOrExit() {
+        try {
+            return fromEnvironment();
+        } catch (IllegalArgumentException e) {
+            System.err.println("Invalid configuration: " + e.getMessage());
+            System.exit(2);
+            throw e; // not reached
+        }
+    }
+
     /** System property of the same name first, then the environment variable. */
     public static StoreConfig fromEnvironment() {
         return from(name -> {
