@@ -7,6 +7,7 @@ import { spawn } from 'node:child_process';
 import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
+import { serverJvmOptions } from './server-jar.mjs';
 
 const N = 400;
 
@@ -61,7 +62,7 @@ async function measure(repo) {
 export async function benchProtocol({ root, jar }) {
   console.log(`\n=== Protocol: one small request on a kept-alive connection (${N} sequential requests each) ===`);
   const results = {};
-  for (const [name, args] of [['as shipped (TCP_NODELAY)', []], ['JDK default (no TCP_NODELAY)', ['-Dsun.net.httpserver.nodelay=false']]]) {
+  for (const [name, args] of [['as shipped (TCP_NODELAY)', serverJvmOptions], ['JDK default (no TCP_NODELAY)', [...serverJvmOptions, '-Dsun.net.httpserver.nodelay=false']]]) {
     const server = await startServer(jar, root, args);
     try {
       results[name] = await measure(server.url);

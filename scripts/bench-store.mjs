@@ -10,6 +10,7 @@ import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { freePort, post, timed } from './bench-lib.mjs';
+import { serverJvmOptions } from './server-jar.mjs';
 
 const GRASP = 'http://kb.local/rest/kb/bd-thesis-dev.owl#';
 const CAD = 'http://kb.local/rest/kb/cad/';
@@ -23,7 +24,7 @@ export async function benchStore({ root, prismFile }) {
   const annotationFiles = readdirSync(join(root, 'sparql', 'annotation')).filter((f) => /^\d\d-.*\.ru$/.test(f)).sort();
   const work = mkdtempSync(join(tmpdir(), 'kb-bench-store-'));
   const port = await freePort();
-  const child = spawn('java', ['-jar', join(root, 'kb-plugin', 'target', 'kb-server.jar')], {
+  const child = spawn('java', [...serverJvmOptions, '-jar', join(root, 'kb-plugin', 'target', 'kb-server.jar')], {
     cwd: root,
     env: { ...process.env, WARM_UP: 'off', PORT: String(port), HOST: '127.0.0.1', DATA_DIR: join(work, 'data') },
     stdio: ['ignore', 'pipe', 'pipe'],

@@ -14,6 +14,7 @@ import { benchStore } from './bench-store.mjs';
 import { freePort, post, timed } from './bench-lib.mjs';
 import { benchProtocol } from './bench-protocol.mjs';
 import { ensureStepImportEnv, stepImportDir } from './step-import-env.mjs';
+import { serverJvmOptions } from './server-jar.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const plugin = join(root, 'kb-plugin');
@@ -74,7 +75,7 @@ async function overHttp() {
   const prism = join(work, 'prism3000.ttl');
   run('java', ['-cp', classpath, main, '--write-prism', prism], root);
   const port = await freePort();
-  const child = spawn('java', ['-jar', join(plugin, 'target', 'kb-server.jar')], {
+  const child = spawn('java', [...serverJvmOptions, '-jar', join(plugin, 'target', 'kb-server.jar')], {
     cwd: root,
     env: { ...process.env, WARM_UP: 'on', PORT: String(port), HOST: '127.0.0.1', DATA_DIR: join(work, 'data') },
     stdio: ['ignore', 'pipe', 'pipe'],
@@ -121,7 +122,7 @@ async function overHttp() {
 /** The server started as `npm start` starts it, on a free loopback port; resolves when `ready` matches its log. */
 async function startServer(work, env, ready) {
   const port = await freePort();
-  const child = spawn('java', ['-jar', join(plugin, 'target', 'kb-server.jar')], {
+  const child = spawn('java', [...serverJvmOptions, '-jar', join(plugin, 'target', 'kb-server.jar')], {
     cwd: root,
     env: { ...process.env, ...env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: join(work, 'data') },
     stdio: ['ignore', 'pipe', 'pipe'],

@@ -7,6 +7,19 @@ import { fileURLToPath } from 'node:url';
 
 export const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 export const jar = join(root, 'kb-plugin', 'target', 'kb-server.jar');
+
+/**
+ * The JVM options of the embedded server, wherever this project starts it (npm start, the GUI
+ * tests, the benchmarks). The parallel collector: a large upload or delete allocates hundreds of
+ * megabytes at once, and on a 2-core machine G1's evacuation pauses (0.4-0.6 s each) and its
+ * concurrent work with that heap cost a STEP file's way into the store ~1 s of 5
+ * (docs/benchmarks.md, "A STEP file to annotated and drawn"). The store's data live outside the
+ * heap (LMDB), so the heap's live set stays small and so do full collections.
+ * KB_JVM_OPTIONS replaces them.
+ */
+export const serverJvmOptions = process.env.KB_JVM_OPTIONS !== undefined
+  ? process.env.KB_JVM_OPTIONS.split(/\s+/).filter(Boolean) // e.g. "-XX:+UseG1GC -Xmx2g" (the benchmark's baseline)
+  : ['-XX:+UseParallelGC'];
 const isWindows = process.platform === 'win32';
 
 /** Newest modification time (ms) of a file or of any file below a folder (skipping build output). */

@@ -4,7 +4,7 @@
 import { spawn } from 'node:child_process';
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { root, jar, newest, run, ensureServerJar } from './server-jar.mjs';
+import { root, jar, newest, run, ensureServerJar, serverJvmOptions } from './server-jar.mjs';
 import { ensureStepImportEnv } from './step-import-env.mjs';
 
 // 1. The knowledge base server jar.
@@ -40,7 +40,7 @@ if (existsSync(frontendPkg)) {
 if (!ensureStepImportEnv().ok) console.error('Starting without the STEP import (POST /import/step answers 503).');
 
 // 4. Run the server; Ctrl-C reaches it (its shutdown hook stops HTTP and the store cleanly).
-const child = spawn('java', ['-jar', jar], { cwd: root, stdio: 'inherit', env: process.env });
+const child = spawn('java', [...serverJvmOptions, '-jar', jar], { cwd: root, stdio: 'inherit', env: process.env });
 child.on('error', (e) => {
   console.error(`Cannot start java: ${e.message}`);
   process.exit(1);

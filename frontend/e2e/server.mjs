@@ -5,6 +5,7 @@ import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { serverJvmOptions } from '../../scripts/server-jar.mjs';
 
 export const root = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
 
@@ -62,7 +63,7 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
   requireStepImport();
   const port = await freePort();
   const dataDir = mkdtempSync(join(tmpdir(), 'kb-e2e-'));
-  const child = spawn('java', ['-jar', jar], {
+  const child = spawn('java', [...serverJvmOptions, '-jar', jar], {
     cwd: root,
     // WARM_UP=off: no start-up warm-up of the query engine competing with the tests for the CPU
     env: { WARM_UP: 'off', ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, STATIC_DIR: staticDir,

@@ -46,11 +46,22 @@ function stages(texts: string[]): string[] {
 test('STEP upload: a block with a hole and a pocket is converted, drawn, annotated and planned with the Schunk gripper', async ({ page }) => {
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
+  // the converted part travels as RDF4J's binary RDF (the store reads it ~7x faster than Turtle)
+  // and the list shows the new part without asking the store again (parts/list.rq would share it with the opening)
+  const adds: string[] = [];
+  let listQueries = 0;
+  page.on('request', (r) => {
+    if (/[?&]action=ADD/.test(r.url())) adds.push(r.headers()['content-type'] ?? '');
+    if (r.headers()['content-type']?.startsWith('application/x-www-form-urlencoded')
+      && new URLSearchParams(r.postData() ?? '').get('query')?.includes('AS ?annotated')) listQueries += 1;
+  });
   const step = stepSample('block.step');
   await deleteStepFile(step);
   await page.goto(base() + '/parts');
   await expect(rows(page).first()).toBeVisible();
   const n = await rows(page).count();
+  const listed = listQueries;
+  expect(listed).toBeGreaterThan(0); // the page's own list: the query is recognised
   const progress = await recordProgress(page);
   // the extension in capitals: .STEP is a STEP file too
   await chooseFile(page, 'Block.STEP', step);
@@ -59,6 +70,8 @@ test('STEP upload: a block with a hole and a pocket is converted, drawn, annotat
   // one progress display that named every stage, in order
   expect(stages(await progress())).toEqual(['1/4 Converting the STEP file to OntoBREP', '2/4 Uploading',
     '3/4 Checking the file for OntoBREP parts', '4/4 Adding the part to the store']);
+  expect(adds).toEqual(['application/x-binary-rdf']);
+  expect(listQueries).toBe(listed);
   await expect(rows(page)).toHaveCount(n + 1);
   const [iri] = [...(await partsOfStepFile(step)).keys()];
   // 12 faces: 11 planes and the bore

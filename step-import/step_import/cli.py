@@ -39,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     except StepImportError as e:
         print(f"import-step: {args.file}: {e}", file=sys.stderr)
         return 1
-    out.write(result.turtle.encode("utf-8"))
+    out.write(result.document)
     faces = sum(p.stats.faces for p in result.parts)
     triangles = sum(p.stats.triangles for p in result.parts)
     print(f"import-step: {args.file}: {len(result.parts)} part(s), {faces} faces, {triangles} triangles "

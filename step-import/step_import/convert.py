@@ -28,6 +28,7 @@ from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Shell, TopoDS_Solid
 from . import reading
 from .errors import StepImportError
 from .ontobrep import Counters, PartStats, PartWriter, shape_map, size_of
+from .binary_rdf import BinaryRdfWriter
 from .turtle import CAD, SMEROBOTICS, TurtleWriter, double, string
 
 S = TopAbs_ShapeEnum
@@ -44,6 +45,7 @@ class Options:
     relative_deflection: float = 0.001   # linear mesh deflection as a fraction of the part's bounding-box diagonal
     angular_deflection: float = 0.1      # radians: BRepMesh then cuts a circle into ~126 segments (planar areas within ~0.05 %)
     parallel: bool = False               # BRepMesh threads per part: no faster on 2 cores shared with the store
+    binary: bool = False                 # RDF4J's binary RDF instead of Turtle (what the GUI uploads: read 7x faster)
 
     def check(self) -> None:
         if not (0 < self.relative_deflection <= 0.1):
@@ -61,12 +63,19 @@ class PartSummary:
 
 @dataclass
 class Result:
-    turtle: str
+    document: bytes                      # the parts as OntoBREP, in media_type
+    media_type: str                      # text/turtle (UTF-8), or application/x-binary-rdf (Options.binary)
     namespace: str
     parts: list[PartSummary]
     warnings: list[str] = field(default_factory=list)
     assembly: str | None = None
     timings: dict[str, float] = field(default_factory=dict)  # seconds: read (STEP into shapes), mesh, write
+
+    @property
+    def turtle(self) -> str:
+        if self.media_type != TurtleWriter.media_type:
+            raise ValueError(f"this conversion was written as {self.media_type}, not Turtle")
+        return self.document.decode("utf-8")
 
 
 @dataclass
@@ -180,7 +189,7 @@ def _local_names(labels: list[str]) -> list[str]:
     return names
 
 
-def _matrix(out: TurtleWriter, term: str, location: TopLoc_Location) -> None:
+def _matrix(out: TurtleWriter | BinaryRdfWriter, term: str, location: TopLoc_Location) -> None:
     trsf = location.Transformation()
     pairs = []
     for row in range(1, 4):
@@ -211,7 +220,7 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
     for part, local in zip(parts, locals_):
         part.local = local
 
-    out = TurtleWriter(namespace)
+    out = BinaryRdfWriter(namespace) if options.binary else TurtleWriter(namespace)
     out.comment(f"Converted from a STEP file (SHA-256 {digest}) by step-import (see step-import/README.md).")
     out.comment(f"Mesh deflection: {options.relative_deflection:g} of each part's size, {options.angular_deflection:g} rad.")
     ontology = f"<{namespace[:-1]}>"
@@ -246,11 +255,11 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
         assembly_iri = _write_assembly(out, content, parts, locals_[-1], assembly_label, counters)
     for w in warnings:
         out.comment("warning: " + w)
-    turtle = out.render()
+    document = out.render()
     mesh_seconds = sum(s.stats.mesh_seconds for s in summaries)
     total = time.perf_counter() - started
     timings = {"read": read_seconds, "mesh": mesh_seconds, "write": total - read_seconds - mesh_seconds}
-    return Result(turtle, namespace, summaries, warnings, assembly_iri, timings)
+    return Result(document, out.media_type, namespace, summaries, warnings, assembly_iri, timings)
 
 
 def _write_assembly(out, content, parts, local, label, counters) -> str:

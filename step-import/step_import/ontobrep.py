@@ -125,7 +125,7 @@ class PartWriter:
         if term is None:
             term = self.out.local(self.counters.next("Point"))
             self.points[xyz] = term
-            self.out.raw(f"{term} a cad:Point ; cad:x {xyz[0]} ; cad:y {xyz[1]} ; cad:z {xyz[2]} .\n")
+            self.out.point(term, *xyz)
         return term
 
     def direction(self, d) -> str:
@@ -221,8 +221,7 @@ class PartWriter:
             first = self.counters.reserve("Triangle", len(triangles))
             triangle_terms = [f":Triangle{first + k}" for k in range(len(triangles))]
             self.out.block(triangulation, "cad:Triangulation", self._listed("cad:contains", triangle_terms))
-            self.out.raw("".join(f"{t} a cad:Triangle ; cad:firstNode {a} ; cad:secondNode {b} ; cad:thirdNode {c} .\n"
-                                 for t, (a, b, c) in zip(triangle_terms, triangles)))
+            self.out.triangles(triangle_terms, triangles)
             self.stats.triangles += len(triangles)
 
     def _surface(self, term: str, info) -> None:

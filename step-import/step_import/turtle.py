@@ -52,7 +52,9 @@ def boolean(value: bool) -> str:
 
 
 class TurtleWriter:
-    """Collects comment lines, prefixes and subject blocks; ``render()`` joins them."""
+    """Collects comment lines, prefixes and subject blocks; ``render()`` joins them (UTF-8)."""
+
+    media_type = "text/turtle"
 
     def __init__(self, namespace: str):
         self.namespace = namespace
@@ -87,11 +89,15 @@ class TurtleWriter:
         """A small subject on one line (points, directions, triangles: most of a part's subjects)."""
         self._chunks.append(f"{subject} a {type_term}" + "".join(f" ; {p} {o}" for p, o in pairs) + " .\n")
 
-    def raw(self, text: str) -> None:
-        """Ready Turtle text (the writer's hot path: points and triangles)."""
-        self._chunks.append(text)
+    # the writer's hot path: most of a part's statements are its mesh's points and triangles
+    def point(self, term: str, x: str, y: str, z: str) -> None:
+        self._chunks.append(f"{term} a cad:Point ; cad:x {x} ; cad:y {y} ; cad:z {z} .\n")
 
-    def render(self) -> str:
+    def triangles(self, terms: list[str], nodes: list[tuple[str, str, str]]) -> None:
+        self._chunks.append("".join(f"{t} a cad:Triangle ; cad:firstNode {a} ; cad:secondNode {b} ; cad:thirdNode {c} .\n"
+                                    for t, (a, b, c) in zip(terms, nodes)))
+
+    def render(self) -> bytes:
         head = [f"# {c}\n" for c in self.comments]
         head += [f"@prefix {p}: <{ns}> .\n" for p, ns in self.prefixes]
-        return "".join(head) + "".join(self._chunks)
+        return ("".join(head) + "".join(self._chunks)).encode("utf-8")

@@ -3,11 +3,11 @@
 Importing OpenCascade takes seconds; a worker that stays up answers a file in the time of
 its conversion. The protocol, one request at a time, on standard input and output:
 
-  request:  one JSON line {"length": N, "name": "…", "relativeDeflection": r, "angularDeflection": a}
-            then N bytes of STEP
-  answer:   one JSON line {"ok": true, "length": M, "warnings": [...], "namespace": "…",
-            "parts": [{"iri", "label", "faces"}], "seconds": s, "timings": {"read", "mesh", "write"}}
-            then M bytes of UTF-8 Turtle,
+  request:  one JSON line {"length": N, "name": "…", "relativeDeflection": r, "angularDeflection": a,
+            "format": "turtle"|"binary"} then N bytes of STEP
+  answer:   one JSON line {"ok": true, "length": M, "mediaType": "text/turtle"|"application/x-binary-rdf",
+            "warnings": [...], "namespace": "…", "parts": [{"iri", "label", "faces"}], "seconds": s,
+            "timings": {"read", "mesh", "write"}} then M bytes of UTF-8 Turtle or binary RDF,
             or {"ok": false, "kind": "input"|"internal", "error": "…"} (input: the file is refused)
 
 The first line the worker writes is {"ready": true} once it has converted a small part of
@@ -15,6 +15,7 @@ its own (so that the first real file does not pay for loading libraries). End of
 """
 from __future__ import annotations
 
+import gc
 import json
 import sys
 import time
@@ -42,6 +43,9 @@ def _answer(out, header: dict, body: bytes = b"") -> None:
 def serve(inp, out) -> None:
     from . import Options, StepImportError, convert, samples
     convert(samples.write_step([("warm-up", samples.shaft_shape())]))
+    # the libraries' objects live as long as the worker: later collections need not walk them (~5 % of a file)
+    gc.collect()
+    gc.freeze()
     _answer(out, {"ready": True})
     while True:
         line = inp.readline()
@@ -60,6 +64,7 @@ def serve(inp, out) -> None:
                 options.relative_deflection = float(request["relativeDeflection"])
             if request.get("angularDeflection") is not None:
                 options.angular_deflection = float(request["angularDeflection"])
+            options.binary = request.get("format") == "binary"
             result = convert(data, request.get("name"), options)
         except StepImportError as e:
             _answer(out, {"ok": False, "kind": "input", "error": str(e)})
@@ -68,9 +73,9 @@ def serve(inp, out) -> None:
             traceback.print_exc(file=sys.stderr)
             _answer(out, {"ok": False, "kind": "internal", "error": f"{type(e).__name__}: {e}"})
             continue
-        body = result.turtle.encode("utf-8")
+        body = result.document
         _answer(out, {
-            "ok": True, "length": len(body), "warnings": result.warnings, "namespace": result.namespace,
+            "ok": True, "length": len(body), "mediaType": result.media_type, "warnings": result.warnings, "namespace": result.namespace,
             "parts": [{"iri": p.iri, "label": p.label, "faces": p.stats.faces} for p in result.parts],
             "seconds": round(time.perf_counter() - started, 3),
             "timings": {k: round(v, 3) for k, v in result.timings.items()},

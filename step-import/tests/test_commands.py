@@ -50,11 +50,19 @@ def test_worker_answers_requests_one_after_the_other():
                 assert "not a STEP file" in answer["error"]
                 continue
             assert answer["ok"] is True
+            assert answer["mediaType"] == "text/turtle"
             body = worker.stdout.read(answer["length"]).decode()
             assert body.startswith("# Converted from a STEP file")
             assert answer["parts"][0]["faces"] == (5 if name == "S" else 12)
             if name:
                 assert answer["parts"][0]["label"] == "S"
+        # what the GUI asks for: RDF4J's binary RDF (kb-plugin's StepImportEndpointTest reads it with RDF4J)
+        data = samples.shaft()
+        worker.stdin.write(json.dumps({"length": len(data), "format": "binary"}).encode() + b"\n" + data)
+        worker.stdin.flush()
+        answer = json.loads(worker.stdout.readline())
+        assert answer["ok"] is True and answer["mediaType"] == "application/x-binary-rdf"
+        assert worker.stdout.read(answer["length"]).startswith(b"BRDF\x00\x00\x00\x02\x05UTF-8")
         worker.stdin.close()
         assert worker.wait(timeout=30) == 0  # end of input ends it
     finally:

@@ -67,11 +67,12 @@ export class PartsComponent implements OnInit {
     void this.refresh();
   }
 
-  protected async refresh(): Promise<void> {
+  /** `maxAgeMs`: a list this client fetched or updated that recently will do (PartsService.list). */
+  protected async refresh(maxAgeMs = 0): Promise<void> {
     this.loading.set(true);
     this.listError.set(null);
     try {
-      this.parts.set(await this.service.list());
+      this.parts.set(await this.service.list(maxAgeMs));
     } catch (e) {
       this.parts.set([]);
       this.listError.set(e);
@@ -117,8 +118,8 @@ export class PartsComponent implements OnInit {
         const first = result.parts[0];
         this.added.set({ fileName: file.name, labels: labels(result.parts), iri: first.iri, label: first.label,
           iris: result.parts.map((p) => p.iri), warnings: result.warnings });
-        // the way on ("Next": the Annotator) does not wait for the list, which follows in a moment
-        void this.refresh();
+        // the list as the upload left it (PartsService keeps it): the way on ("Next") shares the store with nothing
+        void this.refresh(5000);
       }
     } catch (e) {
       this.uploadError.set({ fileName: file.name, error: e });

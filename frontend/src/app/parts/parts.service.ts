@@ -100,7 +100,9 @@ export class PartsService {
   private readonly stepImport = inject(StepImport);
   private cached?: { at: number; parts: Promise<PartSummary[]> };
 
-  async list(): Promise<PartSummary[]> {
+  /** The parts in the store; `maxAgeMs`: a list this client fetched or updated that recently will do. */
+  async list(maxAgeMs = 0): Promise<PartSummary[]> {
+    if (this.cached && Date.now() - this.cached.at < maxAgeMs) return this.cached.parts;
     const parts = this.kb.query(await this.files.get('parts/list.rq'), 'Loading the parts').then((r) => byLabel(r.results.bindings.map((b) => ({
       iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!),
       faceCount: num(b, 'faceCount') ?? 0, conditionCount: num(b, 'conditionCount') ?? 0,
@@ -113,9 +115,8 @@ export class PartsService {
 
   /** One part from the list (fetched again when older than a few seconds); undefined when the store has no such part. */
   async summary(partIri: string): Promise<PartSummary | undefined> {
-    const fresh = this.cached && Date.now() - this.cached.at < 5000;
-    const parts = fresh ? await this.cached!.parts : await this.list();
-    return parts.find((p) => p.iri === partIri);
+    // a part not in a recent list may be another client's: the store decides
+    return (await this.list(5000)).find((p) => p.iri === partIri) ?? (await this.list()).find((p) => p.iri === partIri);
   }
 
   /** After an annotation: the cached list knows the part is annotated now. */
@@ -127,14 +128,14 @@ export class PartsService {
   }
 
   /**
-   * The RDF to upload: a STEP file (.step/.stp, any case) converted to OntoBREP Turtle by the
+   * The RDF to upload: a STEP file (.step/.stp, any case) converted to OntoBREP by the
    * STEP import, RDF files as they are (by extension). `onSent`: how much of a STEP file has
    * reached the converter (0..1).
    */
   async prepare(file: Blob, fileName: string, onSent?: (fraction: number) => void): Promise<PreparedFile> {
     if (isStepFile(fileName)) {
       const converted = await this.stepImport.convert(file, onSent);
-      return { body: converted.turtle, contentType: 'text/turtle', fileName, warnings: converted.warnings, namespace: converted.namespace || undefined };
+      return { body: converted.rdf, contentType: converted.contentType, fileName, warnings: converted.warnings, namespace: converted.namespace || undefined };
     }
     const contentType = contentTypeOf(fileName);
     if (!contentType) throw new KbError(`unknown file type; upload .ttl (Turtle), .owl/.rdf (RDF/XML), .jsonld (JSON-LD) or a STEP file (.step, .stp)`, 415);
@@ -180,8 +181,9 @@ export class PartsService {
       await staging.add((f) => stage('Uploading', f, false));
       stage('Checking the file for OntoBREP parts');
       const r = await staging.query(appendValues(await this.files.get('parts/uploaded-objects.rq'), '?graph', [iri(staging.graph)]), 'Checking the upload');
-      const parts = byLabel(r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0)
-        .map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!) })));
+      const found = byLabel(r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0)
+        .map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!), faceCount: num(b, 'faceCount')! })));
+      const parts = found.map(({ iri, label }) => ({ iri, label }));
       if (parts.length === 0) {
         throw new KbError(`the file is valid RDF but holds no OntoBREP part (no object with smerobotics:shape and faces); nothing was added`, 422);
       }
@@ -201,12 +203,29 @@ export class PartsService {
       }
       stage('Adding the part to the store');
       await staging.keep();
-      this.cached = undefined;
+      this.rememberUpload(found, existing);
       return { status: 'added', parts, warnings };
     } catch (e) {
       await staging.drop();
       throw e;
     }
+  }
+
+  /**
+   * After an upload the cached list learns the file's parts (the check's answer: label, face count;
+   * not annotated yet) and forgets the versions they replaced. The part list and the Annotator
+   * opening the first part then need no parts/list.rq, which right after a large commit would share
+   * the store with the opening (~0.25 s of a 26-part STEP file's way to its first frame). Without a
+   * cached list the next list() asks the store; the page asks it again whenever it is opened.
+   */
+  private rememberUpload(added: { iri: string; label: string; faceCount: number }[], replaced: UploadedPart[]): void {
+    const previous = this.cached?.parts;
+    if (!previous) return;
+    const gone = new Set([...replaced, ...added].map((p) => p.iri));
+    const parts = previous.then((list) => byLabel([...list.filter((p) => !gone.has(p.iri)),
+      ...added.map((p) => ({ ...p, conditionCount: 0, annotated: false }))]));
+    parts.catch(() => (this.cached = undefined));
+    this.cached = { at: Date.now(), parts };
   }
 
   /** Where an upload waits for its checks: a store transaction, or a temporary graph on a store without them. */

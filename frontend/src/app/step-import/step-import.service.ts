@@ -2,10 +2,18 @@ import { Injectable, inject } from '@angular/core';
 import { SettingsService } from '../sparql/settings.service';
 import { StepImportError, StepImportInfo, readImportHeaders, stepImportError } from './step-answer';
 
-/** A converted STEP file: its parts as OntoBREP Turtle, stored nowhere yet. */
+/** A converted STEP file: its parts as OntoBREP RDF, stored nowhere yet. */
 export interface StepConversion extends StepImportInfo {
-  turtle: Blob;
+  rdf: Blob;
+  /** RDF4J's binary RDF (what this GUI asks for) or Turtle (an import service that offers only that). */
+  contentType: string;
 }
+
+/**
+ * Binary RDF first: the same statements as the Turtle, which the store reads ~7× faster
+ * (0.1 s against 0.85 s for a 240,000-statement part; docs/benchmarks.md).
+ */
+const ACCEPT = 'application/x-binary-rdf, text/turtle;q=0.9, application/json;q=0.5';
 
 /**
  * The endpoint's own limit (QUERY_TIMEOUT_SECONDS, 30 s by default) ends a slow conversion with
@@ -14,7 +22,7 @@ export interface StepConversion extends StepImportInfo {
  */
 const TIMEOUT_MS = 600_000;
 
-/** The STEP import (POST /import/step): a STEP file in, its parts as OntoBREP Turtle out. Stores nothing. */
+/** The STEP import (POST /import/step): a STEP file in, its parts as OntoBREP out. Stores nothing. */
 @Injectable({ providedIn: 'root' })
 export class StepImport {
   private readonly settings = inject(SettingsService);
@@ -31,14 +39,15 @@ export class StepImport {
       xhr.open('POST', url);
       // browsers give .step files no type, or a wrong one: the endpoint wants it said
       xhr.setRequestHeader('Content-Type', 'model/step');
-      xhr.setRequestHeader('Accept', 'text/turtle, application/json;q=0.5');
+      xhr.setRequestHeader('Accept', ACCEPT);
       xhr.responseType = 'blob';
       xhr.timeout = TIMEOUT_MS;
       xhr.upload.onprogress = (e) => e.lengthComputable && onSent?.(e.loaded / e.total);
       xhr.onload = async () => {
         if (xhr.status >= 200 && xhr.status < 300) {
           const body = xhr.response as Blob;
-          resolve({ ...readImportHeaders((name) => xhr.getResponseHeader(name)), turtle: body.slice(0, body.size, 'text/turtle') });
+          const contentType = (xhr.getResponseHeader('Content-Type') ?? '').split(';')[0].trim() || 'text/turtle';
+          resolve({ ...readImportHeaders((name) => xhr.getResponseHeader(name)), rdf: body.slice(0, body.size, contentType), contentType });
         } else {
           reject(stepImportError(xhr.status, await (xhr.response as Blob | null)?.text() ?? '', url));
         }

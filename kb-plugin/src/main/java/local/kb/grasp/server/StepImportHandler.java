@@ -7,13 +7,16 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import com.sun.net.httpserver.HttpExchange;
 
 import java.io.IOException;
+import java.util.List;
 import java.util.Set;
 import java.util.concurrent.TimeUnit;
 
 /**
  * {@code POST /import/step}: a STEP file (AP203/AP214/AP242) as the request body, answered with
  * its parts as OntoBREP Turtle ({@code text/turtle}); nothing is stored. The client then
- * uploads that Turtle the usual way (temporary graph, check, move: sparql/parts/).
+ * uploads that RDF the usual way (a REST transaction: ADD, check, COMMIT; sparql/parts/).
+ * A client that asks for {@code Accept: application/x-binary-rdf} gets the same statements in
+ * RDF4J's binary RDF format instead, which a store reads ~7× faster than Turtle (the GUI does).
  *
  * <p>Query parameters: {@code name} (the part's label; an assembly's, with one part per solid),
  * {@code deflection} (mesh deflection as a fraction of each part's size, default 0.001) and
@@ -27,6 +30,10 @@ import java.util.concurrent.TimeUnit;
 final class StepImportHandler implements AutoCloseable {
     static final String PATH = "/import/step";
     static final Set<String> MEDIA_TYPES = Set.of("model/step", "application/step", "application/octet-stream");
+    /** Turtle first: the default, for people and the command line; binary RDF when the client asks for it. */
+    private static final List<ContentNegotiation.Offer<String>> FORMATS = List.of(
+            new ContentNegotiation.Offer<>(List.of("text/turtle"), "turtle"),
+            new ContentNegotiation.Offer<>(List.of("application/x-binary-rdf"), "binary"));
     private static final ObjectMapper ASCII_JSON = new ObjectMapper().configure(JsonGenerator.Feature.ESCAPE_NON_ASCII, true);
 
     private final StoreConfig config;
@@ -59,6 +66,9 @@ final class StepImportHandler implements AutoCloseable {
         if (name != null && !name.isBlank()) options.put("name", name.trim());
         putNumber(options, params, "deflection", "relativeDeflection");
         putNumber(options, params, "angularDeflection", "angularDeflection");
+        // a client that accepts neither (e.g. only JSON, for errors) gets Turtle, as before there was a choice
+        String accept = ex.getRequestHeaders().getFirst("Accept");
+        options.put("format", ContentNegotiation.choose(accept, FORMATS).orElse(FORMATS.get(0)).value());
         StepWorker.Conversion result = worker.convert(step, options, deadline, config.queryTimeoutSeconds());
         var headers = ex.getResponseHeaders();
         headers.set("X-Import-Warnings", ASCII_JSON.writeValueAsString(result.warnings()));
@@ -70,7 +80,9 @@ final class StepImportHandler implements AutoCloseable {
                 .map(e -> String.format(java.util.Locale.ROOT, "%s;dur=%.0f", e.getKey(), e.getValue() * 1000))
                 .collect(java.util.stream.Collectors.joining(", ")));
         headers.set("Access-Control-Expose-Headers", "X-Import-Warnings, X-Import-Namespace, X-Import-Parts, X-Import-Seconds, Server-Timing");
-        Exchanges.send(ex, 200, "text/turtle; charset=UTF-8", result.turtle());
+        headers.set("Vary", "Accept");
+        String answerType = result.mediaType().equals("text/turtle") ? "text/turtle; charset=UTF-8" : result.mediaType();
+        Exchanges.send(ex, 200, answerType, result.document());
     }
 
     private static void putNumber(ObjectNode options, Params params, String parameter, String field) {

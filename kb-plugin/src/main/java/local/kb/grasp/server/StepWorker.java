@@ -47,9 +47,9 @@ final class StepWorker implements AutoCloseable {
     private static final int MAX_HEADER_BYTES = 1 << 20;
     private static final long START_SECONDS = 120;
 
-    /** A finished conversion: the Turtle and what the worker says about it. */
-    record Conversion(byte[] turtle, List<String> warnings, String namespace, int parts, double seconds,
-                      Map<String, Double> timings) {}
+    /** A finished conversion: the document (Turtle or binary RDF, {@code mediaType}) and what the worker says about it. */
+    record Conversion(byte[] document, String mediaType, List<String> warnings, String namespace, int parts,
+                      double seconds, Map<String, Double> timings) {}
 
     private final StepImportConfig config;
     private final ReentrantLock lock = new ReentrantLock(true);
@@ -273,8 +273,8 @@ final class StepWorker implements AutoCloseable {
             header.path("warnings").forEach(w -> warnings.add(w.asText()));
             Map<String, Double> timings = new LinkedHashMap<>();
             header.path("timings").fields().forEachRemaining(e -> timings.put(e.getKey(), e.getValue().asDouble()));
-            return new Conversion(body, warnings, header.path("namespace").asText(""), header.path("parts").size(),
-                    header.path("seconds").asDouble(), timings);
+            return new Conversion(body, header.path("mediaType").asText("text/turtle"), warnings,
+                    header.path("namespace").asText(""), header.path("parts").size(), header.path("seconds").asDouble(), timings);
         }
     }
 
@@ -283,7 +283,7 @@ final class StepWorker implements AutoCloseable {
         if (!header.path("ok").asBoolean(false)) return new Answer(header, new byte[0]);
         long length = header.path("length").asLong(-1);
         if (length < 0 || length > Integer.MAX_VALUE - 16) {
-            throw new IOException("the converted Turtle is too large to send (" + length + " bytes)");
+            throw new IOException("the converted part is too large to send (" + length + " bytes)");
         }
         byte[] body = in.readNBytes((int) length);
         if (body.length != length) throw new EOFException("the converter's output ended in the middle of its answer");

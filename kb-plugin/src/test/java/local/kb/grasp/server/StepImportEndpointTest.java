@@ -3,6 +3,9 @@ package local.kb.grasp.server;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.ByteArrayInputStream;
+import java.io.StringReader;
+import java.net.URI;
 import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
 import java.nio.charset.StandardCharsets;
@@ -13,7 +16,12 @@ import java.util.Map;
 import java.util.TreeMap;
 import java.util.stream.Collectors;
 
+import org.eclipse.rdf4j.model.Model;
+import org.eclipse.rdf4j.model.util.Models;
+import org.eclipse.rdf4j.model.vocabulary.RDFS;
 import org.eclipse.rdf4j.query.BindingSet;
+import org.eclipse.rdf4j.rio.RDFFormat;
+import org.eclipse.rdf4j.rio.Rio;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -311,6 +319,50 @@ class StepImportEndpointTest {
                 c(planar, side), c(planar, 1600), c(planar, 1200), c(planar, 1200)), conditions(block));
         assertMatches(Map.of("PlanarParallelFromOutsideGrasp", new int[] {6, 0}, "CylindricalParallelFromInsideGrasp", new int[] {1, 2}),
                 schunkMatches(block));
+    }
+
+    /**
+     * What the GUI asks for: the same statements in RDF4J's binary RDF, read by RDF4J's own parser (the step
+     * importer writes the format itself), labels with quotes and non-ASCII letters included; stored through a
+     * REST transaction's ADD like the GUI stores it.
+     */
+    @Test
+    void binaryRdfOnRequestHoldsTheSameStatementsAsTheTurtle() throws Exception {
+        String query = "?name=" + ServerFixture.enc("Operator's \"Zahnrad\" \u00e4\u00df, M6");
+        HttpResponse<String> turtle = importStep("assembly.step", query);
+        HttpResponse<byte[]> binary = f.sendForBytes(HttpRequest.newBuilder(f.uri("/import/step" + query))
+                .header("Content-Type", "model/step").header("Accept", "application/x-binary-rdf, text/turtle;q=0.9")
+                .POST(HttpRequest.BodyPublishers.ofByteArray(StepSamples.bytes("assembly.step"))));
+        assertEquals(200, binary.statusCode());
+        assertEquals("application/x-binary-rdf", binary.headers().firstValue("Content-Type").orElseThrow());
+        assertEquals("Accept", binary.headers().firstValue("Vary").orElseThrow());
+        Model fromTurtle = Rio.parse(new StringReader(turtle.body()), "",
+                RDFFormat.TURTLE);
+        Model fromBinary = Rio.parse(new ByteArrayInputStream(binary.body()), "",
+                RDFFormat.BINARY);
+        assertTrue(fromTurtle.size() > 100, "the assembly has statements: " + fromTurtle.size());
+        assertTrue(Models.isomorphic(fromTurtle, fromBinary), "the same statements in both formats");
+        assertTrue(fromBinary.filter(null, RDFS.LABEL, null).objects().stream()
+                .anyMatch(l -> l.stringValue().equals("Operator's \"Zahnrad\" \u00e4\u00df, M6")), "the label as given");
+
+        long before = f.size();
+        HttpResponse<String> open = f.post("/repositories/kb/transactions", "application/x-www-form-urlencoded", "", null);
+        assertEquals(201, open.statusCode(), open.body());
+        String txn = open.headers().firstValue("Location").orElseThrow();
+        HttpResponse<String> add = f.send(HttpRequest.newBuilder(URI.create(txn + "?action=ADD&context="
+                + ServerFixture.enc("<urn:kb:upload:binary-test>"))).header("Content-Type", "application/x-binary-rdf")
+                .PUT(HttpRequest.BodyPublishers.ofByteArray(binary.body())));
+        assertEquals(200, add.statusCode(), add.body());
+        assertEquals(200, f.send(HttpRequest.newBuilder(URI.create(txn + "?action=COMMIT"))
+                .PUT(HttpRequest.BodyPublishers.noBody())).statusCode());
+        assertEquals(before + fromTurtle.size(), f.size());
+        assertEquals(204, f.update("CLEAR GRAPH <urn:kb:upload:binary-test>").statusCode());
+        assertEquals(before, f.size());
+
+        // a client that accepts neither format (only JSON, for errors) still gets Turtle
+        HttpResponse<String> json = f.send(HttpRequest.newBuilder(f.uri("/import/step")).header("Content-Type", "model/step")
+                .header("Accept", "application/json").POST(HttpRequest.BodyPublishers.ofByteArray(StepSamples.bytes("shaft.step"))));
+        assertTrue(json.headers().firstValue("Content-Type").orElse("").startsWith("text/turtle"));
     }
 
     @Test
