@@ -115,13 +115,16 @@ export async function stepUploadBench(server, median) {
           const file = at('bench-file')[0];
           const clicks = at('bench-click').filter((t) => t > file);
           const stage = (n) => at(`bench-stage ${n}`)[0] - file;
-          const importStep = performance.getEntriesByType('resource').find((e) => e.name.includes('/import/step'));
+          const request = (part) => {
+            const e = performance.getEntriesByType('resource').find((x) => x.name.includes(part));
+            return e ? e.responseEnd - e.startTime : NaN;
+          };
           return {
             convert: stage(2) - stage(1), upload: stage(3) - stage(2), check: stage(4) - stage(3),
             added: at('bench-added')[0] - file, add: at('bench-added')[0] - file - stage(4),
             clickNext: clicks[0] - file, firstFrame: at('viewer-first-frame')[0] - file,
             clickSkip: clicks[1] - file, annotated: at('bench-annotated')[0] - file,
-            importRequest: importStep ? importStep.responseEnd - importStep.startTime : NaN,
+            importRequest: request('/import/step'), addRequest: request('action=ADD'), commitRequest: request('action=COMMIT'),
           };
         });
         // what the operator's two clicks waited for nothing but Playwright's reaction
@@ -129,8 +132,8 @@ export async function stepUploadBench(server, median) {
         const run = { ...r, total: r.annotated, nodeMs, machine: r.annotated - reaction, baseline: baseline.ms, inWorker: baseline.inWorker, ingest };
         runs.push(run);
         console.log(`run ${i + 1}: file -> annotated and drawn ${run.total.toFixed(0)} ms (without the clicks' reaction ${run.machine.toFixed(0)} ms; `
-          + `node saw ${nodeMs.toFixed(0)} ms): converting ${r.convert.toFixed(0)} (its request ${r.importRequest.toFixed(0)}), uploading ${r.upload.toFixed(0)}, `
-          + `checking ${r.check.toFixed(0)}, adding + list ${r.add.toFixed(0)} -> notice at ${r.added.toFixed(0)}; Next clicked at ${r.clickNext.toFixed(0)}, `
+          + `node saw ${nodeMs.toFixed(0)} ms): converting ${r.convert.toFixed(0)} (its request ${r.importRequest.toFixed(0)}), uploading ${r.upload.toFixed(0)} (its ADD ${r.addRequest.toFixed(0)}), `
+          + `checking ${r.check.toFixed(0)}, adding ${r.add.toFixed(0)} (its COMMIT ${r.commitRequest.toFixed(0)}) -> notice at ${r.added.toFixed(0)}; Next clicked at ${r.clickNext.toFixed(0)}, `
           + `first frame at ${r.firstFrame.toFixed(0)}; Skip clicked at ${r.clickSkip.toFixed(0)}, conditions at ${r.annotated.toFixed(0)} ms. `
           + `Baselines from node: POST /import/step ${baseline.ms.toFixed(0)} ms (in the worker ${baseline.inWorker.toFixed(0)} ms), `
           + `the store taking in its Turtle (${(baseline.turtle.length / 1e6).toFixed(1)} MB, one plain upload) ${ingest.toFixed(0)} ms`);
@@ -145,7 +148,7 @@ export async function stepUploadBench(server, median) {
       + `conversion over HTTP alone (${(m('baseline') / 1000).toFixed(2)} s), ${(m('total') / (m('baseline') + m('ingest'))).toFixed(1)}x the conversion `
       + `plus one plain upload of its Turtle (${((m('baseline') + m('ingest')) / 1000).toFixed(2)} s)`);
     console.log(`  stages (median): converting ${m('convert').toFixed(0)} ms, uploading ${m('upload').toFixed(0)}, checking ${m('check').toFixed(0)}, `
-      + `adding + list ${m('add').toFixed(0)}; opening (click -> first frame) ${(median(runs.map((r) => r.firstFrame - r.clickNext))).toFixed(0)}; `
+      + `adding ${m('add').toFixed(0)} (COMMIT ${m('commitRequest').toFixed(0)}); opening (click -> first frame) ${(median(runs.map((r) => r.firstFrame - r.clickNext))).toFixed(0)}; `
       + `annotating (click -> conditions) ${(median(runs.map((r) => r.annotated - r.clickSkip))).toFixed(0)} ms`);
     if (everyPart) {
       console.log(`  the file's other parts (${everyPart.parts}) opened from the list and annotated in the Annotator, one after the other: `

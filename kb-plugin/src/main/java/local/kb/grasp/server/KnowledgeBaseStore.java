@@ -8,6 +8,7 @@ import org.eclipse.rdf4j.repository.sail.SailRepository;
 import org.eclipse.rdf4j.sail.lmdb.LmdbStore;
 import org.eclipse.rdf4j.sail.lmdb.config.LmdbStoreConfig;
 
+import java.lang.reflect.Field;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.logging.Logger;
@@ -40,10 +41,37 @@ public final class KnowledgeBaseStore {
 
     /** Opens (or creates) the store in {@code directory}. */
     public static SailRepository open(Path directory) {
+        LmdbStore lmdb = lmdb(directory);
         // WellTypedSail: SPARQL updates cannot store ill-typed literals either (uploads are checked by their parser)
-        SailRepository repository = new SailRepository(new WellTypedSail(lmdb(directory)));
+        SailRepository repository = new SailRepository(new WellTypedSail(lmdb));
         repository.init();
+        writeCommitsOnOneThread(lmdb);
         return repository;
+    }
+
+    /**
+     * LMDB hands a commit's statements to a second thread that writes the indexes, the two meeting in a
+     * ring of 1,024 slots where each side busy-waits for the other (spinning, yielding). On a machine of
+     * two cores shared with the browser that draws the part, the spinning side takes the core the writing
+     * side needs: a 242,000-statement commit took 1.0-1.7 s from the GUI against 0.4 s alone. On one
+     * thread nothing waits. RDF4J 5.2.0 has no setting for it; the switch is a field of its LmdbSailStore,
+     * set by reflection. Should a later RDF4J lack the field, the store runs as it comes (logged).
+     *
+     * @return whether the switch was set
+     */
+    static boolean writeCommitsOnOneThread(LmdbStore lmdb) {
+        try {
+            Field backing = LmdbStore.class.getDeclaredField("backingStore");
+            backing.setAccessible(true);
+            Object store = backing.get(lmdb);
+            Field multiThreading = store.getClass().getDeclaredField("enableMultiThreading");
+            multiThreading.setAccessible(true);
+            multiThreading.setBoolean(store, false);
+            return true;
+        } catch (ReflectiveOperationException | RuntimeException e) {
+            LOG.warning("LMDB commits stay on two threads (this RDF4J has no LmdbSailStore.enableMultiThreading): " + e);
+            return false;
+        }
     }
 
     /** The bare LMDB store with the product's settings (not initialised). */
