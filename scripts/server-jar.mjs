@@ -12,8 +12,8 @@ export const jar = join(root, 'kb-plugin', 'target', 'kb-server.jar');
  * The JVM options of the embedded server, wherever this project starts it (npm start, the GUI
  * tests, the benchmarks). The parallel collector: a large upload or delete allocates hundreds of
  * megabytes at once, and on a 2-core machine G1's evacuation pauses (0.4-0.6 s each) and its
- * concurrent work with that heap cost a STEP file's way into the store ~1 s of 5
- * (docs/benchmarks.md, "A STEP file to annotated and drawn"). The store's data live outside the
+ * concurrent work with that heap cost a STEP file's way into the store ~0.9 s (4.25 s against 3.3 s;
+ * docs/benchmarks.md, "A STEP file to annotated and drawn"). The store's data live outside the
  * heap (LMDB), so the heap's live set stays small and so do full collections.
  * KB_JVM_OPTIONS replaces them.
  */
