@@ -8,7 +8,6 @@ import org.eclipse.rdf4j.repository.sail.SailRepository;
 import org.eclipse.rdf4j.sail.lmdb.LmdbStore;
 import org.eclipse.rdf4j.sail.lmdb.config.LmdbStoreConfig;
 
-import java.lang.reflect.Field;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.logging.Logger;
@@ -18,7 +17,9 @@ import java.util.logging.Logger;
  * <ul>
  * <li><b>LMDB</b>, not the NativeStore: LMDB commits are atomic and survive a {@code kill -9} at any
  * moment (the NativeStore cannot reopen after a kill during a commit, RDF4J GH-5843); every commit is
- * synced to disk before the request is answered.</li>
+ * synced to disk before the request is answered. RDF4J's LMDB store writes a commit in two LMDB
+ * environments, statements before values; {@link ValuesFirstSail} writes the values ahead, so that a
+ * kill between the two leaves a whole store.</li>
  * <li><b>No inference</b> (like GraphDB's "empty" ruleset): no query of the product needs it (the Jena
  * portability test runs them all without any), and the RDFS inferencer re-inferred the whole store on
  * every removal (a part delete took 20-50 s) and turned explicit statements into inferred-only ones.
@@ -41,37 +42,14 @@ public final class KnowledgeBaseStore {
 
     /** Opens (or creates) the store in {@code directory}. */
     public static SailRepository open(Path directory) {
-        LmdbStore lmdb = lmdb(directory);
+        // ValuesFirstSail: a kill -9 during a commit leaves a store that opens (LMDB writes statements before values)
+        ValuesFirstSail valuesFirst = new ValuesFirstSail(lmdb(directory));
         // WellTypedSail: SPARQL updates cannot store ill-typed literals either (uploads are checked by their parser)
-        SailRepository repository = new SailRepository(new WellTypedSail(lmdb));
+        SailRepository repository = new SailRepository(new WellTypedSail(valuesFirst));
         repository.init();
-        writeCommitsOnOneThread(lmdb);
+        LmdbInternals internals = valuesFirst.internals();
+        if (internals != null) internals.writeCommitsOnOneThread();
         return repository;
-    }
-
-    /**
-     * LMDB hands a commit's statements to a second thread that writes the indexes, the two meeting in a
-     * ring of 1,024 slots where each side busy-waits for the other (spinning, yielding). On a machine of
-     * two cores shared with the browser that draws the part, the spinning side takes the core the writing
-     * side needs: a 242,000-statement commit took 1.0-1.7 s from the GUI against 0.4 s alone. On one
-     * thread nothing waits. RDF4J 5.2.0 has no setting for it; the switch is a field of its LmdbSailStore,
-     * set by reflection. Should a later RDF4J lack the field, the store runs as it comes (logged).
-     *
-     * @return whether the switch was set
-     */
-    static boolean writeCommitsOnOneThread(LmdbStore lmdb) {
-        try {
-            Field backing = LmdbStore.class.getDeclaredField("backingStore");
-            backing.setAccessible(true);
-            Object store = backing.get(lmdb);
-            Field multiThreading = store.getClass().getDeclaredField("enableMultiThreading");
-            multiThreading.setAccessible(true);
-            multiThreading.setBoolean(store, false);
-            return true;
-        } catch (ReflectiveOperationException | RuntimeException e) {
-            LOG.warning("LMDB commits stay on two threads (this RDF4J has no LmdbSailStore.enableMultiThreading): " + e);
-            return false;
-        }
     }
 
     /** The bare LMDB store with the product's settings (not initialised). */
@@ -98,9 +76,7 @@ public final class KnowledgeBaseStore {
         try (RepositoryConnection conn = repository.getConnection()) {
             List<Resource> stale;
             try (var contexts = conn.getContextIDs()) {
-                stale = contexts.stream()
-                        .filter(c -> c instanceof IRI && c.stringValue().startsWith(UPLOAD_GRAPH_PREFIX))
-                        .toList();
+                stale = contexts.stream().filter(c -> c instanceof IRI && isUploadGraph(c)).toList();
             }
             if (stale.isEmpty()) return 0;
             conn.begin();
@@ -109,5 +85,16 @@ public final class KnowledgeBaseStore {
             LOG.info("dropped " + stale.size() + " temporary upload graph(s) left by an interrupted upload");
             return stale.size();
         }
+    }
+
+    private static boolean isUploadGraph(Resource graph) {
+        String name = graph.stringValue();
+        if (name == null) {
+            // LMDB could not read a graph's name: written by a version without ValuesFirstSail, killed mid-commit
+            throw new IllegalStateException("the store has statements whose values are missing (left by a kill "
+                    + "during a commit, by a version that wrote values after statements): move DATA_DIR aside and "
+                    + "restore your last backup into a new one (npm run restore -- FILE.trig)");
+        }
+        return name.startsWith(UPLOAD_GRAPH_PREFIX);
     }
 }

@@ -46,7 +46,9 @@ import local.kb.grasp.sparql.SparqlFiles;
  * annotation, a noGrasp change and a part delete, 20 times in all. Every restart opens, and the
  * store then equals the state before or after one of the operation's requests (every statement of
  * every graph, compared as sorted N-Quads), with no temporary upload graph left behind. The states
- * a request may leave come from a reference run of the same requests without a kill.
+ * a request may leave come from a reference run of the same requests without a kill. Every second
+ * kill falls in the last quarter of a request, where its commit writes the store; the exact moment
+ * between LMDB's two writes of a commit is {@code KnowledgeBaseStoreTest}'s.
  */
 class CrashRecoveryIT {
     private static final String GRASP = "http://kb.local/rest/kb/bd-thesis-dev.owl#";
@@ -113,20 +115,29 @@ class CrashRecoveryIT {
             Path reference = tmp.resolve("reference-" + kills);
             copy(base, reference);
             List<String> states = new ArrayList<>();
-            long millis = 0; // the requests' own time, so that the kills fall while they run
+            // the requests' own times, so that the kills fall while they run
+            List<Long> starts = new ArrayList<>();
+            List<Long> durations = new ArrayList<>();
+            long millis = 0;
             try (Server s = Server.start(jar, reference)) {
                 states.add(s.fingerprint());
                 for (Step step : operation) {
                     long t0 = System.nanoTime();
                     s.send(step);
-                    millis += (System.nanoTime() - t0) / 1_000_000;
+                    long took = (System.nanoTime() - t0) / 1_000_000;
+                    starts.add(millis);
+                    durations.add(took);
+                    millis += took;
                     states.add(s.fingerprint());
                 }
             }
             for (int k = 0; k < KILLS_PER_OPERATION; k++, kills++) {
                 Path data = tmp.resolve("kill-" + kills);
                 copy(base, data);
-                long delay = (long) (random.nextDouble() * millis);
+                // every second kill in the last quarter of a request, where its commit writes the store
+                int step = random.nextInt(operation.size());
+                long delay = k % 2 == 0 ? (long) (random.nextDouble() * millis)
+                        : starts.get(step) + (long) ((0.75 + 0.25 * random.nextDouble()) * durations.get(step));
                 String killedDuring;
                 try (Server s = Server.start(jar, data)) {
                     killedDuring = s.killDuring(operation, delay);
