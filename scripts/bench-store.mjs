@@ -101,15 +101,24 @@ export async function benchStore({ root, prismFile }) {
     // 20 readers asking what the GUI asks (the part list, a part's conditions) while the writes run
     let reading = true;
     let reads = 0;
+    // a failed read stops the readers and fails the run after the writes (not as an unhandled
+    // rejection that ends node before the server is stopped)
+    let readFailure;
     const readers = Array.from({ length: 20 }, async (_x, i) => {
       while (reading) {
-        await query(i % 2 ? sparql('parts/list.rq') : `${sparql('annotation/conditions.rq')}\nVALUES ?object { <${GRASP}GraspDevObj> }`);
+        try {
+          await query(i % 2 ? sparql('parts/list.rq') : `${sparql('annotation/conditions.rq')}\nVALUES ?object { <${GRASP}GraspDevObj> }`);
+        } catch (e) {
+          readFailure ??= e;
+          return;
+        }
         reads++;
       }
     });
     const loaded = await measure();
     reading = false;
     await Promise.all(readers);
+    if (readFailure) throw new Error(`a reader failed beside the writes: ${readFailure.message}`);
 
     // the GUI's upload (frontend/src/app/parts/parts.service.ts) against a plain upload of the same file
     const prism = readFileSync(prismFile, 'utf8');
