@@ -2,6 +2,7 @@ package local.kb.grasp.server;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -136,6 +137,9 @@ class KnowledgeBaseStoreTest {
                 unreadable = true;
             }
             assertTrue(unreadable, "RDF4J writes statements before values: without ValuesFirstSail a kill leaves unreadable statements");
+            // the server's start says what to do with such a store (an older version's), not a NullPointerException
+            IllegalStateException refused = assertThrows(IllegalStateException.class, () -> KnowledgeBaseStore.dropTemporaryUploadGraphs(broken));
+            assertTrue(refused.getMessage().contains("restore your last backup"), refused.getMessage());
         } finally {
             broken.shutDown();
         }
