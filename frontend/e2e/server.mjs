@@ -84,7 +84,9 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
     }
     try {
       const r = await fetch(`${url}/repositories/kb/size`);
-      if (r.ok && /STEP import ready/.test(log)) break;
+      // with WARM_UP=on (a benchmark of the first request after `npm start`): once the warm-up is done
+      const warm = process.env.WARM_UP !== 'on' || /query engine warmed up|query engine warm-up skipped/.test(log);
+      if (r.ok && /STEP import ready/.test(log) && warm) break;
     } catch {
       /* not up yet */
     }
