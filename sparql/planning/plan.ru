@@ -10,9 +10,12 @@
 # their shape are dropped on every run; annotation/no-grasp.ru drops an object's results when
 # its noGrasp faces change (see sparql/README.md, "Stale plans").
 #
+# The part rests on the table in its chosen placement (grasp:chosenPlacement), else in its most
+# stable one (grasp:stabilityRank 1, from annotation/30-resting-placements.ru), else as drawn (+z up,
+# its lowest point on the table); each mode says which (grasp:forPlacement, absent as drawn).
 # Planner settings (constants in operation 5): the ideal approach direction (0, 0, -1), i.e.
-# from above, in the object's frame (the part stands upright on the table, +z up), and the
-# approach distance 40 mm. A client may change both numbers in the text.
+# from above, in the table's frame, and the approach distance 40 mm. A client may change both
+# numbers in the text. The gripper's forces and limits are in its ontology (sparql/README.md).
 #
 # Why in rows of index VALUES: a SPARQL function returns one value, and a stock RDF4J Server
 # evaluates no property functions; so kbf:graspPlan packs a mode's poses into one string and
@@ -57,7 +60,8 @@ INSERT {
     grasp:usesCapability ?capability ;
     grasp:usesCondition ?condition ;
     grasp:isValid ?valid ;
-    grasp:isExecutable ?notExecutable .
+    grasp:isExecutable ?notExecutable ;
+    grasp:forPlacement ?restingPlacement .
 }
 WHERE {
   #@restrict (?object ?gripper)
@@ -97,6 +101,9 @@ WHERE {
   BIND (IF(CONTAINS(STR(?capability), "#"), STRAFTER(STR(?capability), "#"), REPLACE(STR(?capability), "^.*/", "")) AS ?capabilityName)
   BIND (IRI(CONCAT(?namespace, "GraspMode_", ?conditionName, "_", ?capabilityName, "_",
                    SUBSTR(MD5(STR(?capability)), 1, 8))) AS ?mode)
+  OPTIONAL { ?object grasp:chosenPlacement ?chosen . ?chosen grasp:placementOf ?object }
+  OPTIONAL { ?mostStable grasp:placementOf ?object ; grasp:stabilityRank 1 }
+  BIND (COALESCE(?chosen, ?mostStable) AS ?restingPlacement)
 } ;
 
 # 3. why an invalid mode is invalid: its noGrasp faces and its failed value checks
@@ -175,6 +182,7 @@ INSERT {
     grasp:poseRank ?k ;
     grasp:poseScore ?poseScore ;
     grasp:isCollisionFree ?collisionFree ;
+    grasp:holdsWeight ?holdsWeight ;
     grasp:jawOpening ?jawOpening ;
     grasp:preGraspJawOpening ?preGraspJawOpening ;
     grasp:approachDistance ?approachDistance ;
@@ -202,7 +210,8 @@ WHERE {
       grasp:isValid true ;
       grasp:usesCapability ?capability ;
       grasp:usesCondition ?condition .
-    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0) AS ?plan)
+    OPTIONAL { ?mode grasp:forPlacement ?restingPlacement }
+    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0, COALESCE(?restingPlacement, "as drawn")) AS ?plan)
     BIND (kbf:planValue(?plan, "executable") AS ?executable)
     BIND (kbf:planValue(?plan, "reason") AS ?modeReason)
   }
@@ -215,7 +224,8 @@ WHERE {
       grasp:isValid true ;
       grasp:usesCapability ?capability ;
       grasp:usesCondition ?condition .
-    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0) AS ?plan)
+    OPTIONAL { ?mode grasp:forPlacement ?restingPlacement }
+    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0, COALESCE(?restingPlacement, "as drawn")) AS ?plan)
     BIND (COALESCE(kbf:planValue(?plan, "poseCount"), 0) AS ?poseCount)
     VALUES ?d2 { 0 1 2 3 4 5 6 7 8 9 }
     FILTER (?d2 * 100 < ?poseCount)
@@ -227,6 +237,7 @@ WHERE {
     BIND (IRI(CONCAT(STR(?mode), "_", kbf:planValue(?plan, "id", ?k))) AS ?pose)
     BIND (kbf:planValue(?plan, "score", ?k) AS ?poseScore)
     BIND (kbf:planValue(?plan, "collisionFree", ?k) AS ?collisionFree)
+    BIND (kbf:planValue(?plan, "holdsWeight", ?k) AS ?holdsWeight)
     BIND (kbf:planValue(?plan, "jawOpening", ?k) AS ?jawOpening)
     BIND (kbf:planValue(?plan, "preGraspJawOpening", ?k) AS ?preGraspJawOpening)
     BIND (kbf:planValue(?plan, "approachDistance", ?k) AS ?approachDistance)
@@ -246,7 +257,8 @@ WHERE {
       grasp:isValid true ;
       grasp:usesCapability ?capability ;
       grasp:usesCondition ?condition .
-    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0) AS ?plan)
+    OPTIONAL { ?mode grasp:forPlacement ?restingPlacement }
+    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0, COALESCE(?restingPlacement, "as drawn")) AS ?plan)
     BIND (COALESCE(kbf:planValue(?plan, "poseCount"), 0) AS ?poseCount)
     VALUES ?d2 { 0 1 2 3 4 5 6 7 8 9 }
     FILTER (?d2 * 100 < ?poseCount)
@@ -284,7 +296,8 @@ WHERE {
       grasp:isValid true ;
       grasp:usesCapability ?capability ;
       grasp:usesCondition ?condition .
-    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0) AS ?plan)
+    OPTIONAL { ?mode grasp:forPlacement ?restingPlacement }
+    BIND (kbf:graspPlan(?object, ?gripper, ?capability, ?condition, 0.0, 0.0, -1.0, 40.0, COALESCE(?restingPlacement, "as drawn")) AS ?plan)
     BIND (COALESCE(kbf:planValue(?plan, "poseCount"), 0) AS ?poseCount)
     VALUES ?d2 { 0 1 2 3 4 5 6 7 8 9 }
     FILTER (?d2 * 100 < ?poseCount)

@@ -15,9 +15,10 @@ import local.kb.grasp.vocab.KBF;
 
 /**
  * {@code kbf:graspPlan(?object, ?gripper, ?capability, ?condition, ?idealX, ?idealY, ?idealZ,
- * ?approachDistance)}: the collision-checked, scored poses of one grasp mode, packed into one
+ * ?approachDistance [, ?placement])}: the collision-checked, scored poses of one grasp mode, packed into one
  * string that {@code kbf:planValue} reads ({@code sparql/planning/plan.ru}). The ideal approach
- * direction is in the object's frame; the distance in mm.
+ * direction is in the table's frame (the object's as drawn); the distance in mm; the
+ * placement a {@code grasp:RestingPlacement} of the object (anything else: as drawn).
  */
 public final class GraspPlan implements Function {
     @Override
@@ -32,9 +33,9 @@ public final class GraspPlan implements Function {
 
     @Override
     public Value evaluate(TripleSource source, Value... args) {
-        if (args.length != 8) {
+        if (args.length != 8 && args.length != 9) {
             throw new FaceFunction.NoValue(getURI() + ": expects object, gripper, capability, condition, "
-                    + "ideal approach x y z and approach distance, got " + args.length + " arguments");
+                    + "ideal approach x y z, approach distance and optionally the placement, got " + args.length + " arguments");
         }
         double[] numbers = new double[4];
         for (int i = 0; i < 4; i++) {
@@ -51,7 +52,7 @@ public final class GraspPlan implements Function {
             PosePlanner.Settings settings = new PosePlanner.Settings(
                     new double[] {numbers[0], numbers[1], numbers[2]}, numbers[3]);
             return source.getValueFactory().createLiteral(GraspPlans.plan(source, new TripleSourceGraph(source),
-                    args[0], args[1], args[2], args[3], settings));
+                    args[0], args[1], args[2], args[3], args.length == 9 ? args[8] : null, settings));
         } catch (PlanningException | FaceGeometryException | IllegalArgumentException e) {
             throw new FaceFunction.NoValue(getURI() + ": " + e.getMessage());
         } catch (QueryEvaluationException e) {

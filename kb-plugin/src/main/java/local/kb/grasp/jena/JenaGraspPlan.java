@@ -19,8 +19,8 @@ import local.kb.grasp.poses.PosePlanner;
 public final class JenaGraspPlan implements Function {
     @Override
     public void build(String uri, ExprList args, Context context) {
-        if (args.size() != 8) {
-            throw new QueryBuildException(uri + ": expects 8 arguments, got " + args.size());
+        if (args.size() != 8 && args.size() != 9) {
+            throw new QueryBuildException(uri + ": expects 8 or 9 arguments, got " + args.size());
         }
     }
 
@@ -42,7 +42,8 @@ public final class JenaGraspPlan implements Function {
             PosePlanner.Settings settings = new PosePlanner.Settings(new double[] {n[0], n[1], n[2]}, n[3]);
             return NodeValue.makeString(GraspPlans.plan(env, new JenaGraphAccess(graph),
                     args.get(0).eval(binding, env).asNode(), args.get(1).eval(binding, env).asNode(),
-                    args.get(2).eval(binding, env).asNode(), args.get(3).eval(binding, env).asNode(), settings));
+                    args.get(2).eval(binding, env).asNode(), args.get(3).eval(binding, env).asNode(),
+                    args.size() == 9 ? args.get(8).eval(binding, env).asNode() : null, settings));
         } catch (PlanningException | FaceGeometryException | IllegalArgumentException e) {
             throw new ExprEvalException(uri + ": " + e.getMessage());
         }

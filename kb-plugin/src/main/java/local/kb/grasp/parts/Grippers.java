@@ -30,6 +30,20 @@ public final class Grippers {
     public static final String RDTM_METHOD = GRASP.NAMESPACE + "RelativeDifferenceToMeanFeasibilityCheck";
     /** Each WSG jaw travels 0–55 mm from the centre (stroke 110 mm): the finger joints' limits. */
     public static final double SCHUNK_JAW_TRAVEL = 55;
+    /** WSG 50 data sheet: gripping force up to 80 N. */
+    public static final double SCHUNK_GRIP_FORCE = 80;
+    /** Printed fingers on metal: a cautious friction coefficient (the planner's default too). */
+    public static final double FRICTION = 0.3;
+    /**
+     * The smallest shaft the V-notch grips: a 90° notch 5 mm deep whose flanks meet the inner face at
+     * ±5 mm holds a shaft clear of the other finger only when its centre lies beyond the inner face,
+     * r·√2 > 5 (r > 3.54 mm); 3.6 leaves the fingers a little way to close.
+     */
+    public static final double VNOTCH_MIN_RADIUS = 3.6;
+    /** A rubber cup on a dry, clean surface (vacuum suppliers size lateral loads with 0.5). */
+    public static final double CUP_FRICTION = 0.5;
+    /** SC30 cup: 60 kPa of vacuum on its 30 mm diameter (706.86 mm²): 42.4 N. */
+    public static final double SC30_HOLDING_FORCE = 42.4;
 
     private Grippers() {}
 
@@ -132,6 +146,8 @@ public final class Grippers {
         for (String c : caps) doc.addIri(SCHUNK, GRASP.HAS_GRASPING_CAPABILITY.stringValue(), c);
         for (String l : new String[] {body, left, right}) doc.addIri(SCHUNK, SWDL.SUCCEEDING_LINK.stringValue(), l);
         approachAxis(doc, SCHUNK, gns + "ApproachAxis");
+        doc.add(SCHUNK, SMEROBOTICS.GRIP_FORCE.stringValue(), TurtleDoc.dbl(SCHUNK_GRIP_FORCE));
+        doc.add(SCHUNK, SMEROBOTICS.FRICTION_COEFFICIENT.stringValue(), TurtleDoc.dbl(FRICTION));
 
         link(doc, body, "GripperBody", "Schunk WSG 50-110 body", gns + "BodyTransformation",
                 Transform.identity(), "schunk-wsg50-110-body", schunkBody());
@@ -156,7 +172,7 @@ public final class Grippers {
                 GRASP.NAMESPACE + "SchunkWSG50-110Gearbox_CylindricalOpeningRange", CAD.RADIUS.stringValue(), 8, 63, RDTM_METHOD,
                 new FaceList(left, fl, LEFT_PIN, 0), new FaceList(right, fr, RIGHT_PIN, 0));
         capability(doc, caps[3], "VShapedNotchFromOutsideGrasp", "V-shaped notch from outside",
-                GRASP.NAMESPACE + "SchunkWSG50-110Gearbox_VShapedNotchClosingRange", CAD.RADIUS.stringValue(), 3, 30, RDTM_METHOD,
+                GRASP.NAMESPACE + "SchunkWSG50-110Gearbox_VShapedNotchClosingRange", CAD.RADIUS.stringValue(), VNOTCH_MIN_RADIUS, 30, RDTM_METHOD,
                 new FaceList(left, fl, LEFT_NOTCH, LEFT_CAP), new FaceList(right, fr, RIGHT_NOTCH, 0));
 
         OntoBrepWriter.writeShape(doc, ns("schunk-wsg50-110-body"), schunkBody());
@@ -182,6 +198,8 @@ public final class Grippers {
         doc.addIri(VACUUM, SWDL.SUCCEEDING_LINK.stringValue(), body);
         doc.addIri(VACUUM, SWDL.SUCCEEDING_LINK.stringValue(), cup);
         approachAxis(doc, VACUUM, gns + "ApproachAxis");
+        doc.add(VACUUM, SMEROBOTICS.FRICTION_COEFFICIENT.stringValue(), TurtleDoc.dbl(CUP_FRICTION));
+        doc.add(cup, SMEROBOTICS.HOLDING_FORCE.stringValue(), TurtleDoc.dbl(SC30_HOLDING_FORCE));
         link(doc, body, "GripperBody", "SC30 body", gns + "BodyTransformation", Transform.identity(),
                 "vacuum-sc30-body", vacuumBody());
         link(doc, cup, "SuctionCup", "SC30 suction cup", gns + "SuctionCupTransformation",

@@ -86,10 +86,14 @@ final class Collisions {
      * part, else null.
      */
     private String obstacle(double[] t, double[] sweep) {
-        double floor = part.tableZ - Separation.TOUCH;
-        double dz = sweep == null ? 0 : Math.min(0, sweep[2]);
-        for (int i = 2; i < t.length; i += 3) {
-            if (t[i] + dz < floor) {
+        double floor = -Separation.TOUCH;
+        double rise = sweep == null ? 0 : Math.min(0, Vec.dot(sweep, part.up));
+        double[] p = new double[3];
+        for (int i = 0; i < t.length; i += 3) {
+            p[0] = t[i];
+            p[1] = t[i + 1];
+            p[2] = t[i + 2];
+            if (part.height(p) + rise < floor) {
                 return "table";
             }
         }

@@ -35,7 +35,12 @@ final class GraphReading<N> {
 
     /** The node's {@code swdl:transformation}, the identity when it has none. */
     Rigid transformation(N node) {
-        N matrix = graph.object(node, SWDL.TRANSFORMATION.stringValue());
+        return transformation(node, SWDL.TRANSFORMATION.stringValue());
+    }
+
+    /** The matrix the node's {@code predicate} names, the identity when it has none. */
+    Rigid transformation(N node, String predicate) {
+        N matrix = graph.object(node, predicate);
         if (matrix == null) {
             return Rigid.IDENTITY;
         }

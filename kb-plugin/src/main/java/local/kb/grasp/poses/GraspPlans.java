@@ -12,6 +12,7 @@ import local.kb.grasp.brep.FaceGeometry;
 import local.kb.grasp.brep.GraphAccess;
 import local.kb.grasp.vocab.CAD;
 import local.kb.grasp.vocab.GRASP;
+import local.kb.grasp.vocab.SMEROBOTICS;
 
 /**
  * The entry of the SPARQL functions: the plan of one grasp mode, read from the graph the query
@@ -29,13 +30,21 @@ public final class GraspPlans {
 
     private GraspPlans() {}
 
-    /** The packed plan (see {@link ModePlan#pack()}) of capability × condition for object and gripper. */
+    /** Kilograms per cubic metre of aluminium: a part of no stated material is taken to be of it. */
+    static final double DEFAULT_DENSITY = 2700;
+
+    /**
+     * The packed plan (see {@link ModePlan#pack()}) of capability × condition for object and gripper,
+     * the object resting in {@code placement} (a {@code grasp:RestingPlacement}; null or not a
+     * resource: standing as drawn).
+     */
     public static <N> String plan(Object scope, GraphAccess<N> graph, N object, N gripper, N capability, N condition,
-            PosePlanner.Settings settings) {
+            N placement, PosePlanner.Settings settings) {
         String objectIri = require(graph, object, "object"), gripperIri = require(graph, gripper, "gripper");
         String capabilityIri = require(graph, capability, "capability"), conditionIri = require(graph, condition, "condition");
         Map<String, Object> cache = BY_SCOPE.computeIfAbsent(scope, s -> new ConcurrentHashMap<>());
-        String planKey = "plan " + objectIri + " " + gripperIri + " " + capabilityIri + " " + conditionIri + " "
+        String placementIri = placement != null && graph.isResource(placement) ? graph.iri(placement) : null;
+        String planKey = "plan " + objectIri + " " + gripperIri + " " + capabilityIri + " " + conditionIri + " " + placementIri + " "
                 + settings.idealApproach()[0] + " " + settings.idealApproach()[1] + " " + settings.idealApproach()[2]
                 + " " + settings.approachDistance();
         Object known = cache.get(planKey);
@@ -43,10 +52,10 @@ public final class GraspPlans {
             return (String) known;
         }
         GraphReading<N> reading = new GraphReading<>(graph, scope);
-        String sceneKey = "scene " + objectIri + " " + gripperIri + " " + settings.approachDistance() + " "
+        String sceneKey = "scene " + objectIri + " " + gripperIri + " " + placementIri + " " + settings.approachDistance() + " "
                 + settings.idealApproach()[0] + " " + settings.idealApproach()[1] + " " + settings.idealApproach()[2];
         PosePlanner planner = (PosePlanner) cache.computeIfAbsent(sceneKey, k -> new PosePlanner(
-                new PartModel(objectIri, reading.triangles(reading.shapeFaces(object))),
+                part(reading, object, objectIri, placementIri == null ? null : placement),
                 GripperModel.read(reading, gripper), settings));
         GripperModel model = planner.gripper();
         String capabilityClass = null;
@@ -59,8 +68,10 @@ public final class GraspPlans {
         List<N> faceNodes = new ArrayList<>(graph.objects(condition, CAD.CONTAINS.stringValue()));
         faceNodes.sort(Comparator.comparing(f -> String.valueOf(graph.iri(f))));
         List<FaceGeometry> faces = new ArrayList<>();
+        List<String> faceIris = new ArrayList<>();
         for (N f : faceNodes) {
             faces.add(reading.face(f));
+            faceIris.add(graph.iri(f));
         }
         ModePlan plan;
         if (capabilityClass == null) {
@@ -68,11 +79,33 @@ public final class GraspPlans {
         } else if (faces.isEmpty()) {
             plan = new ModePlan(false, "condition " + conditionIri + " contains no face", List.of(), List.of(), 0);
         } else {
-            plan = planner.plan(capabilityClass, model.pads(capability), new PosePlanner.Condition(capabilityClass, faces));
+            plan = planner.plan(capabilityClass, model.pads(capability), new PosePlanner.Condition(capabilityClass, faces, faceIris));
         }
         String packed = plan.pack();
         cache.put(planKey, packed);
         return packed;
+    }
+
+    /**
+     * The part: its faces' triangles in one mesh (with each face's range, for the clearance), resting
+     * in the placement, and its mass: {@code smerobotics:mass}, else the volume times the density of
+     * its {@code smerobotics:material} (aluminium when it names none).
+     */
+    private static <N> PartModel part(GraphReading<N> reading, N object, String objectIri, N placement) {
+        GraphAccess<N> graph = reading.graph;
+        List<N> faceNodes = reading.shapeFaces(object);
+        List<String> faceIris = new ArrayList<>();
+        int[] start = new int[faceNodes.size() + 1];
+        for (int i = 0; i < faceNodes.size(); i++) {
+            faceIris.add(graph.iri(faceNodes.get(i)));
+            start[i + 1] = start[i] + reading.face(faceNodes.get(i)).triangleArray().length / 9;
+        }
+        Double mass = reading.number(object, SMEROBOTICS.MASS.stringValue());
+        N material = graph.object(object, SMEROBOTICS.MATERIAL.stringValue());
+        Double density = material == null || !graph.isResource(material) ? null : reading.number(material, SMEROBOTICS.DENSITY.stringValue());
+        Rigid toTable = placement == null ? null : reading.transformation(placement, GRASP.TRANSFORMATION.stringValue());
+        return new PartModel(objectIri, reading.triangles(faceNodes), toTable, mass == null ? Double.NaN : mass,
+                density == null ? DEFAULT_DENSITY : density, faceIris, start);
     }
 
     private static <N> String require(GraphAccess<N> graph, N node, String what) {

@@ -7,6 +7,7 @@ import java.util.Map;
 import local.kb.grasp.brep.FaceGeometry;
 import local.kb.grasp.vocab.CAD;
 import local.kb.grasp.vocab.GRASP;
+import local.kb.grasp.vocab.SMEROBOTICS;
 import local.kb.grasp.vocab.SWDL;
 
 /**
@@ -70,20 +71,23 @@ final class GripperModel {
     final String iri;
     final List<Link> links;
     final double[] approachAxis;
+    /** Forces and limits: what the gripper holds, how close it may come. */
+    final GraspLimits limits;
     /** capability IRI → its pads, one per face list, in the order the store lists them. */
     private final Map<String, List<Pad>> pads = new java.util.concurrent.ConcurrentHashMap<>();
     private final GraphReading<?> reading;
 
-    private GripperModel(String iri, List<Link> links, double[] approachAxis, GraphReading<?> reading) {
+    private GripperModel(String iri, List<Link> links, double[] approachAxis, GraspLimits limits, GraphReading<?> reading) {
         this.iri = iri;
         this.links = links;
         this.approachAxis = approachAxis;
+        this.limits = limits;
         this.reading = reading;
     }
 
     /** A gripper made of the given links (no capabilities): for checking placements alone. */
     static GripperModel of(String iri, List<Link> links, double[] approachAxis) {
-        return new GripperModel(iri, List.copyOf(links), Vec.unit(approachAxis), null);
+        return new GripperModel(iri, List.copyOf(links), Vec.unit(approachAxis), GraspLimits.DEFAULTS, null);
     }
 
     static <N> GripperModel read(GraphReading<N> g, N gripper) {
@@ -93,16 +97,32 @@ final class GripperModel {
             throw new PlanningException("gripper " + iri + " has no grasp:approachAxis");
         }
         List<Link> links = new ArrayList<>();
-        collect(g, gripper, Rigid.IDENTITY, links, 0);
+        List<Double> holdingForces = new ArrayList<>();
+        collect(g, gripper, Rigid.IDENTITY, links, holdingForces, 0);
         if (links.isEmpty()) {
             throw new PlanningException("gripper " + iri + " has no link with a shape");
         }
         // in IRI order: every engine lists the chain in its own order, the plan must not depend on it
         links.sort(java.util.Comparator.comparing(Link::iri));
-        return new GripperModel(iri, links, Vec.unit(axis), g);
+        return new GripperModel(iri, links, Vec.unit(axis), limits(g, gripper, holdingForces), g);
     }
 
-    private static <N> void collect(GraphReading<N> g, N parent, Rigid parentPlacement, List<Link> links, int depth) {
+    /** The gripper's forces and limits; of several cups the weakest holds. */
+    private static <N> GraspLimits limits(GraphReading<N> g, N gripper, List<Double> holdingForces) {
+        Double holding = holdingForces.stream().min(Double::compare).orElse(null);
+        return new GraspLimits(
+                GraspLimits.or(g.number(gripper, SMEROBOTICS.GRIP_FORCE.stringValue()), Double.NaN),
+                GraspLimits.or(g.number(gripper, SMEROBOTICS.FRICTION_COEFFICIENT.stringValue()), GraspLimits.DEFAULT_FRICTION),
+                GraspLimits.or(holding, Double.NaN),
+                GraspLimits.or(g.number(gripper, GRASP.MINIMUM_CONTACT_AREA.stringValue()), GraspLimits.DEFAULT_MIN_CONTACT_AREA),
+                GraspLimits.or(g.number(gripper, GRASP.MINIMUM_CONTACT_LENGTH.stringValue()), GraspLimits.DEFAULT_MIN_CONTACT_LENGTH),
+                GraspLimits.or(g.number(gripper, GRASP.TABLE_CLEARANCE.stringValue()), GraspLimits.DEFAULT_TABLE_CLEARANCE),
+                GraspLimits.or(g.number(gripper, GRASP.MINIMUM_APPROACH_CLEARANCE.stringValue()), GraspLimits.DEFAULT_MIN_APPROACH_CLEARANCE),
+                GraspLimits.or(g.number(gripper, GRASP.SAFETY_FACTOR.stringValue()), GraspLimits.DEFAULT_SAFETY_FACTOR));
+    }
+
+    private static <N> void collect(GraphReading<N> g, N parent, Rigid parentPlacement, List<Link> links,
+            List<Double> holdingForces, int depth) {
         if (depth > 16) {
             throw new PlanningException("the kinematic chain below " + parent + " is deeper than 16");
         }
@@ -114,8 +134,12 @@ final class GripperModel {
                     N jointNode = g.graph.object(child, SWDL.DRIVEN_BY.stringValue());
                     Joint joint = jointNode == null ? null : joint(g, jointNode, parentPlacement);
                     links.add(new Link(g.graph.iri(child), placement, new TriangleMesh(g.triangles(faces)), joint));
+                    Double holding = g.number(child, SMEROBOTICS.HOLDING_FORCE.stringValue());
+                    if (holding != null) {
+                        holdingForces.add(holding);
+                    }
                 }
-                collect(g, child, placement, links, depth + 1);
+                collect(g, child, placement, links, holdingForces, depth + 1);
             }
         }
     }

@@ -20,9 +20,10 @@ public final class ModePlan {
     /**
      * One pose. {@code gripperPose} places the gripper's root frame in the object's frame;
      * {@code placements} (one per link of {@link #links}) map each link's shape into the object's
-     * frame at the grasp. Jaw openings are NaN for a gripper without finger joints.
+     * frame at the grasp. Jaw openings are NaN for a gripper without finger joints; {@code holdsWeight}
+     * is null where the weight was not checked (not collision-free, mass or force unknown).
      */
-    public record Pose(String id, boolean collisionFree, double score, double jawOpening, double preGraspJawOpening,
+    public record Pose(String id, boolean collisionFree, Boolean holdsWeight, double score, double jawOpening, double preGraspJawOpening,
             double approachDistance, double[] approach, Rigid gripperPose, List<Rigid> placements, List<Term> terms,
             String collidingLink, String reason) {}
 
@@ -69,7 +70,7 @@ public final class ModePlan {
     /** One line per item; no field holds a line break (reasons are flattened). */
     public String pack() {
         StringBuilder s = new StringBuilder(256 + poses.size() * 1200);
-        s.append("plan 1\n");
+        s.append("plan 2\n");
         s.append("executable ").append(executable).append('\n');
         s.append("candidates ").append(candidates).append('\n');
         s.append("reason ").append(flat(reason)).append('\n');
@@ -79,7 +80,8 @@ public final class ModePlan {
         }
         s.append('\n');
         for (Pose p : poses) {
-            s.append("pose ").append(p.id()).append(' ').append(p.collisionFree()).append(' ').append(p.score())
+            s.append("pose ").append(p.id()).append(' ').append(p.collisionFree())
+                    .append(' ').append(p.holdsWeight() == null ? NONE : p.holdsWeight().toString()).append(' ').append(p.score())
                     .append(' ').append(p.jawOpening()).append(' ').append(p.preGraspJawOpening())
                     .append(' ').append(p.approachDistance());
             for (double d : p.approach()) {
@@ -129,7 +131,7 @@ public final class ModePlan {
 
     private static ModePlan parseText(String text) {
         String[] lines = text.split("\n", -1);
-        if (lines.length < 5 || !lines[0].equals("plan 1")) {
+        if (lines.length < 5 || !lines[0].equals("plan 2")) {
             throw new IllegalArgumentException("not a grasp plan");
         }
         boolean executable = Boolean.parseBoolean(after(lines[1], "executable "));
@@ -143,6 +145,7 @@ public final class ModePlan {
             int at = 0;
             String id = f[at++];
             boolean free = Boolean.parseBoolean(f[at++]);
+            String holds = f[at++];
             double score = Double.parseDouble(f[at++]);
             double jaw = Double.parseDouble(f[at++]);
             double pre = Double.parseDouble(f[at++]);
@@ -171,7 +174,7 @@ public final class ModePlan {
             }
             String colliding = f[at];
             String poseReason = after(lines[i + 1], "posereason ");
-            poses.add(new Pose(id, free, score, jaw, pre, distance, approach, Rigid.of(m), placements, terms,
+            poses.add(new Pose(id, free, NONE.equals(holds) ? null : Boolean.valueOf(holds), score, jaw, pre, distance, approach, Rigid.of(m), placements, terms,
                     NONE.equals(colliding) ? null : colliding, poseReason.isEmpty() ? null : poseReason));
         }
         return new ModePlan(executable, reason, links, poses, candidates);
@@ -207,6 +210,7 @@ public final class ModePlan {
         switch (name) {
             case "id": return p.id();
             case "collisionFree": return p.collisionFree();
+            case "holdsWeight": return p.holdsWeight();
             case "score": return p.score();
             case "jawOpening": return Double.isNaN(p.jawOpening()) ? null : p.jawOpening();
             case "preGraspJawOpening": return Double.isNaN(p.preGraspJawOpening()) ? null : p.preGraspJawOpening();

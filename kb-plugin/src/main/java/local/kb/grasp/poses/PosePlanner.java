@@ -57,21 +57,28 @@ public final class PosePlanner {
         }
     }
 
-    /** A geometric condition: its class and faces (ordered by IRI). */
-    record Condition(String classIri, List<FaceGeometry> faces) {}
+    /** A geometric condition: its class and faces (ordered by IRI), with the faces' IRIs. */
+    record Condition(String classIri, List<FaceGeometry> faces, List<String> faceIris) {}
 
-    private record Candidate(String id, Rigid pose, double q, double qPre, double[] approach, double[] jawCentre) {}
+    private record Candidate(String id, Rigid pose, double q, double qPre, double[] approach, double[] jawCentre) {
+        Candidate shifted(double[] by) {
+            return Vec.norm(by) == 0 ? this : new Candidate(id, pose.translated(by), q, qPre, approach, Vec.add(jawCentre, by));
+        }
+    }
 
     private final PartModel part;
     private final GripperModel gripper;
     private final Settings settings;
     private final Collisions collisions;
+    /** The preferred approach in the part's frame: the settings' one is in the table's frame. */
+    private final double[] idealApproach;
 
     PosePlanner(PartModel part, GripperModel gripper, Settings settings) {
         this.part = part;
         this.gripper = gripper;
         this.settings = settings;
         this.collisions = new Collisions(part, gripper);
+        this.idealApproach = part.fromTable(settings.idealApproach());
     }
 
     GripperModel gripper() {
@@ -115,18 +122,41 @@ public final class PosePlanner {
     // ------------------------------------------------------------------ shared pieces
 
     /** What each kind of mode supplies to the common loop: candidates, contact quality, jaw data. */
+    /**
+     * What a candidate's pads make of the faces: the contact term (its raw value and quality), the
+     * grasp depth (planar pads: how far along the approach the contact reaches; NaN for other
+     * kinds), where the contact is and about which axis the grip closes (for the weight), and
+     * whether it is enough to grip with (the gripper's minimum contact area and length).
+     */
+    record Contact(ModePlan.Term term, double quality, double depth, double depthQuality, double[] centre,
+            double[] closingAxis, double meanRadius, boolean enough) {}
+
+    /** What each kind of mode supplies to the common loop: candidates, contact, the weight check. */
     private abstract class Kind {
+        final Condition condition;
+        /** The condition's faces in the part's mesh: what the clearance leaves out. */
+        final int[] contactTriangles;
         final List<Candidate> candidates = new ArrayList<>();
         /** Reasons candidates were dropped before the collision check (contact missing the face…). */
         final Map<String, Integer> dropped = new LinkedHashMap<>();
         GripperModel.Joint joint;
 
+        Kind(Condition condition) {
+            this.condition = condition;
+            this.contactTriangles = part.triangleRanges(condition.faceIris());
+        }
+
         abstract void sample();
 
-        /** The contact term of a candidate: its label and raw value, and its quality in [0, 1]. */
-        abstract ModePlan.Term contact(Candidate c);
+        abstract Contact contact(Candidate c);
 
-        abstract double contactQuality(ModePlan.Term contact);
+        /** Why candidates with too little contact were dropped: {@code count} of them, the best of which had {@code best}. */
+        abstract String tooLittleContact(int count, double best);
+
+        /** The weight check of a pose with this contact; null when not checked (mass or force unknown). */
+        GripHold.Verdict hold(Candidate c, Contact contact) {
+            return GripHold.pinch(part, gripper.limits, contact.closingAxis(), contact.centre(), contact.meanRadius());
+        }
 
         void drop(String why) {
             dropped.merge(why, 1, Integer::sum);
@@ -138,20 +168,37 @@ public final class PosePlanner {
                 String why = dropped.isEmpty() ? "no candidate pose" : String.join("; ", dropped.keySet());
                 return notExecutable(why, 0);
             }
-            List<ModePlan.Pose> free = new ArrayList<>();
+            List<ModePlan.Pose> holding = new ArrayList<>();
+            List<ModePlan.Pose> slipping = new ArrayList<>();
             Map<String, int[]> hits = new LinkedHashMap<>();
             Map<String, Candidate> example = new LinkedHashMap<>();
             Candidate furthest = null;
             Collisions.Hit furthestHit = null;
+            int littleContact = 0;
+            double bestLittle = 0;
+            GraspLimits limits = gripper.limits;
             for (Candidate c : candidates) {
                 Collisions.Hit hit = collisions.check(c.pose(), c.q(), c.qPre(), c.approach(), settings.approachDistance());
                 if (hit == null) {
-                    ModePlan.Term contact = contact(c);
-                    if (contact.value() <= 1e-9) {
-                        drop("the pads miss the faces");
+                    Contact contact = contact(c);
+                    if (!contact.enough()) {
+                        littleContact++;
+                        bestLittle = Math.max(bestLittle, contact.term().value());
                         continue;
                     }
-                    free.add(pose(c, contact, true, null, null));
+                    Clearance clearance = clearance(c);
+                    if (clearance.distance() < limits.minApproachClearance()) {
+                        // touching on the way is no clearance: refused like a collision, with the distance
+                        String key = String.format(Locale.ROOT, "%s comes within %s mm of the part at the end of the approach (at least %s mm needed)",
+                                name(clearance.link()), round(clearance.distance()), GripHold.number(limits.minApproachClearance()));
+                        hits.computeIfAbsent(key, k -> new int[1])[0]++;
+                        example.putIfAbsent(key, c);
+                        continue;
+                    }
+                    GripHold.Verdict verdict = hold(c, contact);
+                    ModePlan.Pose pose = pose(c, contact, clearance.distance(), verdict, true, null,
+                            verdict == null || verdict.holds() ? null : verdict.reason());
+                    (verdict == null || verdict.holds() ? holding : slipping).add(pose);
                 } else {
                     String key = name(hit.link()) + " hits the " + hit.obstacle() + " " + hit.stage().phrase;
                     hits.computeIfAbsent(key, k -> new int[1])[0]++;
@@ -163,13 +210,19 @@ public final class PosePlanner {
                 }
             }
             int total = candidates.size();
-            if (!free.isEmpty()) {
-                // scores equal to 1e-9 tie (rounding differs with the order an engine hands over the
-                // triangles), then the sample id decides: ranks are the same on every engine
-                free.sort(Comparator.comparingLong((ModePlan.Pose p) -> -Math.round(p.score() * 1e9)).thenComparing(ModePlan.Pose::id));
-                return new ModePlan(true, "", linkIris(), free, total);
+            if (!holding.isEmpty()) {
+                return new ModePlan(true, "", linkIris(), best(holding), total);
             }
-            StringBuilder why = new StringBuilder("no collision-free pose among ").append(total).append(" candidates");
+            if (!slipping.isEmpty()) {
+                // touches without collision but cannot carry the part: the best such pose shows why
+                List<ModePlan.Pose> sorted = best(slipping);
+                return new ModePlan(false, sorted.get(0).reason(), linkIris(), List.of(sorted.get(0)), total);
+            }
+            StringBuilder why = new StringBuilder(littleContact == 0
+                    ? "no collision-free pose among " + total + " candidates" : tooLittleContact(littleContact, bestLittle));
+            if (littleContact > 0 && !hits.isEmpty()) {
+                why.append("; the other ").append(total - littleContact).append(" candidates collide");
+            }
             hits.entrySet().stream().sorted((a, b) -> b.getValue()[0] - a.getValue()[0]).forEach(e -> why
                     .append("; ").append(e.getKey()).append(" (").append(e.getValue()[0]).append(" poses, e.g. approaching along ")
                     .append(direction(example.get(e.getKey()).approach())).append(')'));
@@ -178,24 +231,38 @@ public final class PosePlanner {
             if (furthest != null) {
                 String poseWhy = name(furthestHit.link()) + " hits the " + furthestHit.obstacle() + " "
                         + furthestHit.stage().phrase + " approaching along " + direction(furthest.approach());
-                shown.add(pose(furthest, contact(furthest), false, furthestHit.link(), poseWhy));
+                shown.add(pose(furthest, contact(furthest), clearance(furthest).distance(), null, false, furthestHit.link(), poseWhy));
             }
             return new ModePlan(false, why.toString(), linkIris(), shown, total);
         }
 
-        private ModePlan.Pose pose(Candidate c, ModePlan.Term contact, boolean free, String colliding, String why) {
+        /**
+         * Best first: scores equal to 1e-9 tie (rounding differs with the order an engine hands over
+         * the triangles), then the sample id decides: ranks are the same on every engine.
+         */
+        private List<ModePlan.Pose> best(List<ModePlan.Pose> poses) {
+            poses.sort(Comparator.comparingLong((ModePlan.Pose p) -> -Math.round(p.score() * 1e9)).thenComparing(ModePlan.Pose::id));
+            return poses;
+        }
+
+        private ModePlan.Pose pose(Candidate c, Contact contact, double clearance, GripHold.Verdict verdict, boolean free,
+                String colliding, String why) {
             List<ModePlan.Term> terms = new ArrayList<>();
             double com = Vec.norm(Vec.sub(c.jawCentre(), part.centreOfMass));
             terms.add(new ModePlan.Term("centreOfMassDistance", com));
-            terms.add(contact);
-            double clearance = clearance(c);
+            terms.add(contact.term());
+            double sum = (1 - Math.min(1, com / part.halfDiagonal)) + contact.quality();
+            int n = 2;
+            if (!Double.isNaN(contact.depth())) {
+                terms.add(new ModePlan.Term("graspDepth", contact.depth()));
+                sum += contact.depthQuality();
+                n++;
+            }
             terms.add(new ModePlan.Term("approachClearance", clearance));
-            double cos = Math.max(-1, Math.min(1, Vec.dot(c.approach(), settings.idealApproach())));
-            double angle = Math.acos(cos);
-            terms.add(new ModePlan.Term("approachAngle", angle));
-            double sum = (1 - Math.min(1, com / part.halfDiagonal)) + contactQuality(contact)
-                    + Math.min(1, clearance / (CLEARANCE_CAP / 2)) + (1 + cos) / 2;
-            int n = 4;
+            double cos = Math.max(-1, Math.min(1, Vec.dot(c.approach(), idealApproach)));
+            terms.add(new ModePlan.Term("approachAngle", Math.acos(cos)));
+            sum += Math.min(1, clearance / (CLEARANCE_CAP / 2)) + (1 + cos) / 2;
+            n += 2;
             double jaw = Double.NaN, pre = Double.NaN;
             if (joint != null) {
                 double margin = Math.min(c.q() - joint.lower(), joint.upper() - c.q());
@@ -205,21 +272,28 @@ public final class PosePlanner {
                 jaw = 2 * c.q();
                 pre = 2 * c.qPre();
             }
+            if (verdict != null) {
+                terms.add(new ModePlan.Term("gravityMargin", verdict.margin()));
+                sum += Math.max(0, Math.min(1, verdict.margin()));
+                n++;
+            }
             List<Rigid> placements = new ArrayList<>();
             for (GripperModel.Link l : gripper.links) {
                 placements.add(c.pose().then(l.at(c.q())));
             }
-            return new ModePlan.Pose(c.id(), free, sum / n, jaw, pre, settings.approachDistance(), c.approach(),
-                    c.pose(), placements, terms, colliding, why);
+            return new ModePlan.Pose(c.id(), free, verdict == null ? null : verdict.holds(), sum / n, jaw, pre,
+                    settings.approachDistance(), c.approach(), c.pose(), placements, terms, colliding, why);
         }
 
         /**
          * How close (mm, capped at {@link #CLEARANCE_CAP}) the gripper's corners come to the part at
          * the end of the approach, where it is nearest: at the grasp position, jaw at the pre-grasp
-         * opening.
+         * opening. The condition's own faces are left out: the pads and the cup are meant to touch
+         * them (a cup on its face is at 0 mm from it, and that is no lack of clearance).
          */
-        private double clearance(Candidate c) {
+        private Clearance clearance(Candidate c) {
             double best = CLEARANCE_CAP;
+            String nearest = gripper.links.get(0).iri();
             for (GripperModel.Link l : gripper.links) {
                 double[] v = c.pose().then(l.at(c.qPre())).points(l.mesh().corners());
                 double[] p = new double[3];
@@ -227,11 +301,54 @@ public final class PosePlanner {
                     p[0] = v[i];
                     p[1] = v[i + 1];
                     p[2] = v[i + 2];
-                    best = Math.min(best, part.mesh.distance(p, best));
+                    double d = part.mesh.distance(p, best, contactTriangles);
+                    if (d < best) {
+                        best = d;
+                        nearest = l.iri();
+                    }
                 }
             }
-            return best;
+            return new Clearance(best, nearest);
         }
+    }
+
+    /** How close a pose comes to the part away from its contact faces, and which link comes closest. */
+    private record Clearance(double distance, String link) {}
+
+    private static String round(double mm) {
+        return String.format(Locale.ROOT, mm < 0.1 ? "%.3f" : "%.2f", mm);
+    }
+
+    /**
+     * The shift (part frame) that puts the gripper's lowest point {@link GraspLimits#tableClearance}
+     * above the table, moving it along {@code freedom} (a direction that keeps the contact: across
+     * the faces of a planar pair, along a shaft's axis); zero when it is high enough already or when
+     * {@code freedom} does not rise (then the collision check says the table is hit). This is how the
+     * pads come to overhang a face smaller than them, as a person grips a flat nut: the finger tips
+     * stop short of the table and the pads overlap what there is of the face.
+     */
+    double[] lift(Rigid pose, double q, double qPre, double[] approach, double[] freedom) {
+        double lowest = Double.POSITIVE_INFINITY;
+        double backRise = -settings.approachDistance() * Vec.dot(approach, part.up);
+        double[] p = new double[3];
+        for (GripperModel.Link l : gripper.links) {
+            for (int s = 0; s < 2; s++) {
+                double[] v = pose.then(l.at(s == 0 ? q : qPre)).points(l.mesh().corners());
+                for (int i = 0; i < v.length; i += 3) {
+                    p[0] = v[i];
+                    p[1] = v[i + 1];
+                    p[2] = v[i + 2];
+                    double h = part.height(p);
+                    lowest = Math.min(lowest, s == 1 ? Math.min(h, h + backRise) : h);
+                }
+            }
+        }
+        double deficit = gripper.limits.tableClearance() - lowest;
+        double rise = Vec.dot(freedom, part.up);
+        if (deficit <= 1e-9 || Math.abs(rise) < 0.05) {
+            return new double[3];
+        }
+        return Vec.scale(freedom, deficit / rise);
     }
 
     private static String name(String iri) {
@@ -398,12 +515,15 @@ public final class PosePlanner {
 
     private final class PlanarPair extends Kind {
         private final List<GripperModel.Pad> pads;
-        private final Condition condition;
         private Geometry[] padRegions;
+        /** The outward normal of the condition's first face: the closing axis. */
+        private double[] nA;
+        /** How far the pads reach along the gripper's approach axis (the shorter pad). */
+        private double padLength;
 
         PlanarPair(List<GripperModel.Pad> pads, Condition condition) {
+            super(condition);
             this.pads = pads;
-            this.condition = condition;
         }
 
         @Override
@@ -413,7 +533,13 @@ public final class PosePlanner {
             }
             joint = fingerJoint(pads);
             FaceGeometry a = condition.faces().get(0), b = condition.faces().get(1);
-            double[] nA = v(a.outwardNormal());
+            nA = v(a.outwardNormal());
+            if (Math.abs(Vec.dot(nA, part.up)) > Math.cos(Math.toRadians(10))) {
+                // closing up and down: one finger would have to reach under the part, into the table
+                drop("the faces lie flat on top of each other: one finger would have to go under the part, "
+                        + "into the table (rest the part on another face to grip these)");
+                return;
+            }
             PlanarProjection frame = a.projection();
             Geometry overlap = a.region().intersection(Polygons.transform(b.region(), b.projection().affineInto(frame)));
             double gap = Vec.dot(nA, Vec.sub(v(b.planePoint()), v(a.planePoint())));
@@ -434,13 +560,22 @@ public final class PosePlanner {
             double[] jaw = Vec.scale(Vec.add(left.link().at(q).point(cl), right.link().at(q).point(cr)), 0.5);
             double[] approachAxis = orthogonalTo(c, gripper.approachAxis);
             padRegions = new Geometry[] {padRegion(left), padRegion(right)};
+            padLength = Math.min(extent(left.link().at(q).points(left.triangles()), gripper.approachAxis),
+                    extent(right.link().at(q).points(right.triangles()), gripper.approachAxis));
             List<double[]> points = samplePoints(overlap, -1);
             if (points.isEmpty()) {
                 drop("the faces do not overlap");
                 return;
             }
-            double[] u0 = Vec.addScaled(settings.idealApproach(), nA, -Vec.dot(settings.idealApproach(), nA));
+            // the pads may slide across the faces (not along the normal) to keep the tips off the table
+            double[] across = Vec.addScaled(part.up, nA, -Vec.dot(part.up, nA));
+            across = Vec.norm(across) < 1e-9 ? across : Vec.unit(across);
+            // horizontal in the faces' plane: sliding along it keeps the height the lift gave
+            double[] sideways = Vec.cross(nA, part.up);
+            sideways = Vec.norm(sideways) < 1e-9 ? sideways : Vec.unit(sideways);
+            double[] u0 = Vec.addScaled(idealApproach, nA, -Vec.dot(idealApproach, nA));
             u0 = Vec.norm(u0) < 1e-9 ? Vec.perpendicular(nA) : Vec.unit(u0);
+            java.util.Set<String> seen = new java.util.HashSet<>();
             for (int p = 0; p < points.size(); p++) {
                 double[] onA = v(frame.point(points.get(p)[0], points.get(p)[1]));
                 double[] mid = Vec.addScaled(onA, nA, gap / 2);
@@ -451,47 +586,183 @@ public final class PosePlanner {
                         double[] leftOnto = flip == 0 ? Vec.neg(nA) : nA;
                         double[][] r = rotation(c, approachAxis, leftOnto, approach);
                         Rigid pose = place(r, jaw, mid);
-                        candidates.add(new Candidate(String.format(Locale.ROOT, "s%d-r%02d-%s", p + 1, k, flip == 0 ? "a" : "b"),
-                                pose, q, qPre, approach, mid));
+                        Candidate cand = new Candidate(String.format(Locale.ROOT, "s%d-r%02d-%s", p + 1, k, flip == 0 ? "a" : "b"),
+                                pose, q, qPre, approach, mid);
+                        double[] lifted = lift(pose, q, qPre, approach, across);
+                        cand = cand.shifted(lifted);
+                        // lifted samples of a low face often meet at one pose: plan it once
+                        double[] j = cand.jawCentre();
+                        if (!seen.add(String.format(Locale.ROOT, "%.3f %.3f %.3f %d %d", j[0], j[1], j[2], k, flip))) {
+                            continue;
+                        }
+                        if (Vec.norm(lifted) > 0 && padAreas(cand) < gripper.limits.minContactArea()) {
+                            // lifted, the pads overhang the face's low edge: slide them sideways to where they touch most
+                            cand = slideToMostContact(cand, sideways);
+                        }
+                        candidates.add(cand);
                     }
                 }
             }
         }
 
-        @Override
-        ModePlan.Term contact(Candidate cand) {
+        /**
+         * The candidate slid along {@code sideways} (unit, horizontal in the faces' plane) to where the
+         * smaller of the two pads' contact areas is largest (on a grid over the face's and the pads'
+         * width; ties to the smallest slide): a pad with a notch in it grips a narrow face beside the
+         * notch, not across it.
+         */
+        private Candidate slideToMostContact(Candidate cand, double[] sideways) {
+            if (Vec.norm(sideways) == 0) {
+                return cand;
+            }
+            double padWidth = 0;
+            for (GripperModel.Pad pad : pads) {
+                padWidth = Math.max(padWidth, extent(cand.pose().then(pad.link().at(cand.q())).points(pad.triangles()), sideways));
+            }
+            double faceWidth = extent(condition.faces().get(0).triangleArray(), sideways);
+            double reach = (padWidth + faceWidth) / 2;
+            int steps = 12;
+            Candidate best = cand;
+            double bestArea = padAreas(cand);
+            for (int i = 1; i <= steps; i++) {
+                for (int sign = -1; sign <= 1; sign += 2) {
+                    Candidate moved = cand.shifted(Vec.scale(sideways, sign * reach * i / steps));
+                    double area = padAreas(moved);
+                    if (area > bestArea + 1e-9) {
+                        best = moved;
+                        bestArea = area;
+                    }
+                }
+            }
+            return best;
+        }
+
+        /** The smaller of the two pads' contact areas. */
+        private double padAreas(Candidate cand) {
             boolean flip = cand.id().endsWith("-b");
-            FaceGeometry a = condition.faces().get(flip ? 1 : 0), b = condition.faces().get(flip ? 0 : 1);
+            FaceGeometry[] faces = {condition.faces().get(flip ? 1 : 0), condition.faces().get(flip ? 0 : 1)};
             double area = Double.POSITIVE_INFINITY;
-            FaceGeometry[] faces = {a, b};
             for (int i = 0; i < 2; i++) {
                 GripperModel.Pad pad = pads.get(i);
-                Rigid placement = cand.pose().then(pad.link().at(cand.q()));
-                area = Math.min(area, contactArea(padRegions[i], pad.faces().get(0), placement, faces[i]));
+                area = Math.min(area, contactArea(padRegions[i], pad.faces().get(0), cand.pose().then(pad.link().at(cand.q())), faces[i]));
             }
-            return new ModePlan.Term("padContactArea", area);
+            return area;
         }
 
         @Override
-        double contactQuality(ModePlan.Term contact) {
+        Contact contact(Candidate cand) {
+            boolean flip = cand.id().endsWith("-b");
+            FaceGeometry[] faces = {condition.faces().get(flip ? 1 : 0), condition.faces().get(flip ? 0 : 1)};
+            double area = Double.POSITIVE_INFINITY, depth = Double.POSITIVE_INFINITY, width = Double.POSITIVE_INFINITY;
+            double faceDepth = Double.POSITIVE_INFINITY, radius = 0;
+            double[] centre = new double[3];
+            double[] across = Vec.cross(nA, cand.approach());
+            for (int i = 0; i < 2; i++) {
+                GripperModel.Pad pad = pads.get(i);
+                Rigid placement = cand.pose().then(pad.link().at(cand.q()));
+                PlanarProjection frame = faces[i].projection();
+                Geometry mapped = Polygons.transform(padRegions[i], map(pad.faces().get(0).projection(), placement, frame));
+                Geometry patch = mapped.intersection(faces[i].region());
+                area = Math.min(area, patch.getArea());
+                double[] along2 = direction2d(frame, cand.approach()), across2 = direction2d(frame, across);
+                depth = Math.min(depth, extent2d(patch, along2));
+                width = Math.min(width, extent2d(patch, across2));
+                faceDepth = Math.min(faceDepth, extent2d(faces[i].region(), along2));
+                if (patch.getArea() > 0) {
+                    var c2 = patch.getCentroid().getCoordinate();
+                    centre = Vec.addScaled(centre, v(frame.point(c2.x, c2.y)), 0.5);
+                    radius += meanDistance(patch) / 2;
+                }
+            }
             double padArea = Math.min(padRegions[0].getArea(), padRegions[1].getArea());
-            return Math.min(1, contact.value() / padArea);
+            GraspLimits limits = gripper.limits;
+            boolean enough = area >= limits.minContactArea() && depth >= limits.minContactLength()
+                    && width >= limits.minContactLength();
+            if (area <= 0) {
+                depth = 0;
+                centre = cand.jawCentre();
+            }
+            double depthQuality = Math.min(1, depth / Math.max(1e-9, Math.min(faceDepth, padLength)));
+            return new Contact(new ModePlan.Term("padContactArea", area), Math.min(1, area / padArea), depth, depthQuality,
+                    centre, nA, radius, enough);
         }
+
+        @Override
+        String tooLittleContact(int count, double best) {
+            GraspLimits limits = gripper.limits;
+            return String.format(Locale.ROOT, "the pads touch the faces too little: at most %s mm\u00b2 where the fingers are "
+                    + "free of the part and %s mm above the table, at least %s mm\u00b2 (and %s mm along and across) needed "
+                    + "(%d collision-free poses)", round(best), GripHold.number(limits.tableClearance()),
+                    GripHold.number(limits.minContactArea()), GripHold.number(limits.minContactLength()), count);
+        }
+    }
+
+    /** The 2D direction (unit, in the plane's frame) of a 3D direction lying in the plane. */
+    private static double[] direction2d(PlanarProjection frame, double[] d) {
+        double[] o = frame.project(0, 0, 0), e = frame.project(d[0], d[1], d[2]);
+        double x = e[0] - o[0], y = e[1] - o[1], n = Math.hypot(x, y);
+        return n < 1e-12 ? new double[] {1, 0} : new double[] {x / n, y / n};
+    }
+
+    /** The extent of a 2D region along a unit 2D direction. */
+    private static double extent2d(Geometry g, double[] d) {
+        if (g.isEmpty()) {
+            return 0;
+        }
+        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+        for (Coordinate c : g.getCoordinates()) {
+            double t = c.x * d[0] + c.y * d[1];
+            lo = Math.min(lo, t);
+            hi = Math.max(hi, t);
+        }
+        return hi - lo;
+    }
+
+    /** The extent of flattened 3D points along a unit direction. */
+    private static double extent(double[] points, double[] d) {
+        double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < points.length; i += 3) {
+            double t = points[i] * d[0] + points[i + 1] * d[1] + points[i + 2] * d[2];
+            lo = Math.min(lo, t);
+            hi = Math.max(hi, t);
+        }
+        return hi > lo ? hi - lo : 0;
+    }
+
+    /**
+     * The mean distance of a contact patch's points from its centroid: what turns uniform pressure
+     * into a friction torque (a 12 × 12 grid over its box; the patch is a few polygons).
+     */
+    private static double meanDistance(Geometry patch) {
+        var env = patch.getEnvelopeInternal();
+        var centre = patch.getCentroid().getCoordinate();
+        var located = new org.locationtech.jts.algorithm.locate.IndexedPointInAreaLocator(patch);
+        double sum = 0;
+        int n = 0;
+        for (int i = 0; i < 12; i++) {
+            for (int j = 0; j < 12; j++) {
+                double x = env.getMinX() + env.getWidth() * (i + 0.5) / 12, y = env.getMinY() + env.getHeight() * (j + 0.5) / 12;
+                if (located.locate(new Coordinate(x, y)) != org.locationtech.jts.geom.Location.EXTERIOR) {
+                    sum += Math.hypot(x - centre.x, y - centre.y);
+                    n++;
+                }
+            }
+        }
+        return n == 0 ? 0 : sum / n;
     }
 
     // ------------------------------------------------------------------ along a cylinder's axis
 
     private final class AlongAxis extends Kind {
         private final List<GripperModel.Pad> pads;
-        private final Condition condition;
         /** Pins in a bore (pads convex cylinders pressing outwards), else a V-notch on a shaft. */
         private final boolean pins;
         private double padLength;
         private double t0, t1;
 
         AlongAxis(List<GripperModel.Pad> pads, Condition condition, boolean pins) {
+            super(condition);
             this.pads = pads;
-            this.condition = condition;
             this.pins = pins;
         }
 
@@ -590,11 +861,14 @@ public final class PosePlanner {
                         double[][] rot = rotation(c, a, w, approach);
                         Rigid pose = place(rot, jaw2, centre);
                         String id = String.format(Locale.ROOT, "t%d-r%02d-%s", p + 1, k, s == 0 ? "a" : "b");
-                        if (!contactsOnFace(pose, q, face, r, centre, u)) {
+                        // slid along the axis to keep the finger tips off the table (an upright shaft)
+                        Candidate cand = new Candidate(id, pose, q, qPre, approach, centre);
+                        cand = cand.shifted(lift(pose, q, qPre, approach, u));
+                        if (!contactsOnFace(cand.pose(), q, face, r, cand.jawCentre(), u)) {
                             drop("the contacts miss the face");
                             continue;
                         }
-                        candidates.add(new Candidate(id, pose, q, qPre, approach, centre));
+                        candidates.add(cand);
                     }
                 }
             }
@@ -603,6 +877,26 @@ public final class PosePlanner {
         /** The contact points of the fingers at the jaw centre's cross-section lie on the face. */
         private boolean contactsOnFace(Rigid pose, double q, FaceGeometry face, double r, double centre[], double[] u) {
             double tolerance = Math.max(0.05, 0.01 * r);
+            // the cross-section halfway along where the pads and the face overlap on the axis (a slid-up
+            // pose holds a low bore or flange near the pads' ends, not at the jaw centre)
+            Surface.Cylinder cyl = (Surface.Cylinder) face.surface();
+            double tc = Vec.dot(Vec.sub(centre, v(cyl.position())), u);
+            double lo = t0 - tc, hi = t1 - tc;
+            for (GripperModel.Pad pad : pads) {
+                double[] t = pose.then(pad.link().at(q)).points(pad.triangles());
+                double plo = Double.POSITIVE_INFINITY, phi = Double.NEGATIVE_INFINITY;
+                for (int i = 0; i < t.length; i += 3) {
+                    double e = Vec.dot(Vec.sub(Vec.at(t, i), centre), u);
+                    plo = Math.min(plo, e);
+                    phi = Math.max(phi, e);
+                }
+                lo = Math.max(lo, plo);
+                hi = Math.min(hi, phi);
+            }
+            if (hi < lo) {
+                return false;
+            }
+            double[] section = Vec.addScaled(centre, u, (lo + hi) / 2);
             for (GripperModel.Pad pad : pads) {
                 Rigid placement = pose.then(pad.link().at(q));
                 double[] t = placement.points(pad.triangles());
@@ -621,7 +915,7 @@ public final class PosePlanner {
                 if (best == null || Vec.norm(best) < 1e-9) {
                     return false;
                 }
-                double[] contact = Vec.addScaled(centre, Vec.unit(best), r);
+                double[] contact = Vec.addScaled(section, Vec.unit(best), r);
                 if (distanceToFace(contact, face, 2 * tolerance) > tolerance) {
                     return false;
                 }
@@ -630,11 +924,11 @@ public final class PosePlanner {
         }
 
         @Override
-        ModePlan.Term contact(Candidate cand) {
-            double[] u = v(((Surface.Cylinder) condition.faces().get(0).surface()).axis()).clone();
-            u = Vec.unit(u);
-            double[] p0 = v(((Surface.Cylinder) condition.faces().get(0).surface()).position());
-            double length = Double.POSITIVE_INFINITY;
+        Contact contact(Candidate cand) {
+            Surface.Cylinder cyl = (Surface.Cylinder) condition.faces().get(0).surface();
+            double[] u = Vec.unit(v(cyl.axis()));
+            double[] p0 = v(cyl.position());
+            double length = Double.POSITIVE_INFINITY, from = t0, to = t1;
             for (GripperModel.Pad pad : pads) {
                 double[] t = cand.pose().then(pad.link().at(cand.q())).points(pad.triangles());
                 double lo = Double.POSITIVE_INFINITY, hi = Double.NEGATIVE_INFINITY;
@@ -644,13 +938,26 @@ public final class PosePlanner {
                     hi = Math.max(hi, e);
                 }
                 length = Math.min(length, Math.max(0, Math.min(hi, t1) - Math.max(lo, t0)));
+                from = Math.max(from, lo);
+                to = Math.min(to, hi);
             }
-            return new ModePlan.Term("padContactLength", length);
+            // line contacts: the centre halfway along them on the axis, the friction torque's mean arm a quarter of their length
+            double[] centre = Vec.addScaled(p0, u, (Math.max(from, t0) + Math.min(to, t1)) / 2);
+            double[] closing = cand.pose().direction(orthogonalTo(gripper.approachAxis, pads.get(0).link().joint().axis()));
+            return new Contact(new ModePlan.Term("padContactLength", length), Math.min(1, length / padLength), Double.NaN, Double.NaN,
+                    length > 0 ? centre : cand.jawCentre(), closing, length / 4, length >= minLineContact());
+        }
+
+        /** Line contacts need the length a square of the minimum contact area has, and at least the minimum length. */
+        private double minLineContact() {
+            return Math.max(gripper.limits.minContactLength(), Math.sqrt(gripper.limits.minContactArea()));
         }
 
         @Override
-        double contactQuality(ModePlan.Term contact) {
-            return Math.min(1, contact.value() / padLength);
+        String tooLittleContact(int count, double best) {
+            return String.format(Locale.ROOT, "the %s touch the %s along at most %s mm with the finger tips %s mm above the table, "
+                    + "at least %s mm needed (%d collision-free poses)", pins ? "pins" : "notches", pins ? "bore" : "shaft",
+                    round(best), GripHold.number(gripper.limits.tableClearance()), round(minLineContact()), count);
         }
     }
 
@@ -689,12 +996,12 @@ public final class PosePlanner {
 
     private final class Suction extends Kind {
         private final List<GripperModel.Pad> pads;
-        private final Condition condition;
         private Geometry cup;
+        private double cupRadius;
 
         Suction(List<GripperModel.Pad> pads, Condition condition) {
+            super(condition);
             this.pads = pads;
-            this.condition = condition;
         }
 
         @Override
@@ -714,6 +1021,7 @@ public final class PosePlanner {
                 radius = Math.max(radius, Vec.norm(Vec.addScaled(off, nCup, -Vec.dot(off, nCup))));
             }
             cup = padRegion(pad);
+            cupRadius = radius;
             List<double[]> points = samplePoints(face.region(), radius + 1e-3);
             if (points.isEmpty()) {
                 drop(String.format(Locale.ROOT, "no point of the face holds the whole cup (radius %.3f mm): holes or edges under it everywhere", radius));
@@ -735,16 +1043,24 @@ public final class PosePlanner {
         }
 
         @Override
-        ModePlan.Term contact(Candidate cand) {
+        Contact contact(Candidate cand) {
             GripperModel.Pad pad = pads.get(0);
             Rigid placement = cand.pose().then(pad.link().at(0));
-            double covered = contactArea(cup, pad.faces().get(0), placement, condition.faces().get(0));
-            return new ModePlan.Term("suctionCoverage", covered / cup.getArea());
+            double covered = contactArea(cup, pad.faces().get(0), placement, condition.faces().get(0)) / cup.getArea();
+            // a seal needs the whole rim on the face: the samples keep the cup inside it, this keeps them honest
+            return new Contact(new ModePlan.Term("suctionCoverage", covered), Math.min(1, covered), Double.NaN, Double.NaN,
+                    cand.jawCentre(), Vec.neg(cand.approach()), 0, covered >= 0.999);
         }
 
         @Override
-        double contactQuality(ModePlan.Term contact) {
-            return Math.min(1, contact.value());
+        String tooLittleContact(int count, double best) {
+            return String.format(Locale.ROOT, "the cup covers at most %s %% of its area on the face (%d poses): it would not seal",
+                    round(best * 100), count);
+        }
+
+        @Override
+        GripHold.Verdict hold(Candidate c, Contact contact) {
+            return GripHold.suction(part, gripper.limits, contact.closingAxis(), contact.centre(), cupRadius);
         }
     }
 }

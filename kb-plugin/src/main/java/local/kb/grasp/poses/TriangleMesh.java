@@ -281,6 +281,16 @@ public final class TriangleMesh {
 
     /** Distance from the point to the mesh, or {@code cap} when it is further than that. */
     public double distance(double[] p, double cap) {
+        return distance(p, cap, NO_RANGES);
+    }
+
+    private static final int[] NO_RANGES = {};
+
+    /**
+     * The distance from {@code p} to the mesh (capped), leaving out the triangles in the ranges
+     * {@code {first, end, first, end, …}}: the clearance of a gripper away from the faces it touches.
+     */
+    public double distance(double[] p, double cap, int[] excluded) {
         double best = cap;
         if (count == 0) {
             return best;
@@ -295,7 +305,9 @@ public final class TriangleMesh {
             }
             if (nodeCount[node] > 0) {
                 for (int i = nodeStart[node], end = i + nodeCount[node]; i < end; i++) {
-                    best = Math.min(best, pointTriangleDistance(p, t, order[i] * 9));
+                    if (excluded.length == 0 || !in(order[i], excluded)) {
+                        best = Math.min(best, pointTriangleDistance(p, t, order[i] * 9));
+                    }
                 }
             } else {
                 if (top + 2 > stack.length) {
@@ -367,6 +379,15 @@ public final class TriangleMesh {
         return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
+    private static boolean in(int triangle, int[] ranges) {
+        for (int r = 0; r < ranges.length; r += 2) {
+            if (triangle >= ranges[r] && triangle < ranges[r + 1]) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     /** Whether any triangle's box of this mesh meets the box {min x y z, max x y z}: a cheap first look. */
     boolean touchesBox(double[] q) {
         return anyInBox(q, tri -> true);
@@ -381,6 +402,15 @@ public final class TriangleMesh {
         double[] n = Vec.unit(Vec.cross(Vec.sub(b, a), Vec.sub(c, a)));
         double[] centroid = Vec.scale(Vec.add(a, Vec.add(b, c)), 1.0 / 3);
         return Vec.addScaled(centroid, n, -depth);
+    }
+
+    /** The volume (mm³) the closed mesh bounds: signed tetrahedra from the origin. */
+    public double volume() {
+        double volume = 0;
+        for (int i = 0; i < count * 9; i += 9) {
+            volume += Vec.dot(Vec.at(t, i), Vec.cross(Vec.at(t, i + 3), Vec.at(t, i + 6))) / 6;
+        }
+        return volume;
     }
 
     /**

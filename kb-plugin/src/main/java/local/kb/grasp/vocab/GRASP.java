@@ -40,6 +40,20 @@ public final class GRASP {
     /** The direction, in a gripper's root frame, in which it moves to reach a grasp. */
     public static final IRI APPROACH_AXIS = iri("approachAxis");
 
+    public static final IRI HOLDS_WEIGHT = iri("holdsWeight");
+    public static final IRI RESTING_PLACEMENT = iri("RestingPlacement");
+    public static final IRI PLACEMENT_OF = iri("placementOf");
+    public static final IRI SUPPORT_FACE = iri("supportFace");
+    public static final IRI CHOSEN_PLACEMENT = iri("chosenPlacement");
+    public static final IRI STABILITY_RANK = iri("stabilityRank");
+    public static final IRI TRANSFORMATION = iri("transformation");
+    /** A gripper's planning limits (defaults in {@code GraspLimits} when absent). */
+    public static final IRI MINIMUM_CONTACT_AREA = iri("minimumContactArea");
+    public static final IRI MINIMUM_CONTACT_LENGTH = iri("minimumContactLength");
+    public static final IRI TABLE_CLEARANCE = iri("tableClearance");
+    public static final IRI MINIMUM_APPROACH_CLEARANCE = iri("minimumApproachClearance");
+    public static final IRI SAFETY_FACTOR = iri("safetyFactor");
+
     private GRASP() {}
 
     private static IRI iri(String localName) {

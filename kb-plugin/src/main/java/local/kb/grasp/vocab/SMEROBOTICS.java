@@ -9,6 +9,12 @@ public final class SMEROBOTICS {
 
     public static final IRI SHAPE = iri("shape");
     public static final IRI GRIPPER = iri("Gripper");
+    public static final IRI MATERIAL = iri("material");
+    public static final IRI DENSITY = iri("density");
+    public static final IRI MASS = iri("mass");
+    public static final IRI GRIP_FORCE = iri("gripForce");
+    public static final IRI FRICTION_COEFFICIENT = iri("frictionCoefficient");
+    public static final IRI HOLDING_FORCE = iri("holdingForce");
 
     private SMEROBOTICS() {}
 

@@ -201,7 +201,9 @@ class OntologyFilesTest {
                 "grasp:SchunkWSG50-110Gearbox_PlanarClosingRange", "0.0..110.0 " + cad + "distanceEuclidean scored",
                 "grasp:SchunkWSG50-110Gearbox_PlanarOpeningRange", "20.0..130.0 " + cad + "distanceEuclidean scored",
                 "grasp:SchunkWSG50-110Gearbox_CylindricalOpeningRange", "8.0..63.0 " + cad + "radius scored",
-                "grasp:SchunkWSG50-110Gearbox_VShapedNotchClosingRange", "3.0..30.0 " + cad + "radius scored",
+                // the notch: 90°, 5 mm deep, its flanks meeting the inner face at ±5 mm: a shaft stays clear of the
+                // other finger only when r·√2 > 5 (r > 3.54 mm)
+                "grasp:SchunkWSG50-110Gearbox_VShapedNotchClosingRange", "3.6..30.0 " + cad + "radius scored",
                 "grasp:VacuumGripperSC30_SuctionAreaRange", "706.858347..1000000.0 " + cad + "area"), ranges);
     }
 

@@ -24,7 +24,7 @@ class ModePlanTest {
 
     static ModePlan plan() {
         Rigid pose = Rigid.translation(new double[] {1, 2, 3});
-        ModePlan.Pose p = new ModePlan.Pose("s1-r00-a", true, 0.75, 50, 70, 40, new double[] {0, 0, -1}, pose,
+        ModePlan.Pose p = new ModePlan.Pose("s1-r00-a", true, false, 0.75, 50, 70, 40, new double[] {0, 0, -1}, pose,
                 List.of(Rigid.translation(new double[] {4, 5, 6})),
                 List.of(new ModePlan.Term("centreOfMassDistance", 12.5), new ModePlan.Term("approachAngle", 0)), null, null);
         return new ModePlan(true, "", List.of(LINK), List.of(p), 288);
@@ -40,6 +40,7 @@ class ModePlanTest {
         assertEquals(new ModePlan.Iri(LINK), back.value("link", new int[] {1}));
         assertEquals("s1-r00-a", back.value("id", new int[] {1}));
         assertEquals(50.0, back.value("jawOpening", new int[] {1}));
+        assertEquals(false, back.value("holdsWeight", new int[] {1}), "a pose that does not hold says so");
         assertEquals(3.0, back.value("gripperPose", new int[] {1, 12}), "a34");
         assertEquals(6.0, back.value("linkPlacement", new int[] {1, 1, 12}));
         assertEquals("approachAngle", back.value("termLabel", new int[] {1, 2}));

@@ -95,15 +95,27 @@ class PlanningQueriesTest {
         }
     }
 
+    /**
+     * The plate's bore is 6 mm deep, the pins 20 mm long: as a person would, the planner stops the
+     * pin tips 1 mm (the gripper's table clearance) above the table, so 6 − 1 = 5 mm of pin hold the
+     * bore, more than the √20 mm ≈ 4.5 mm a line contact needs.
+     */
     @Test
-    void aBoreShorterThanThePinsIsNotExecutable() {
+    void aBoreShorterThanThePinsIsHeldWithThePinTipsAboveTheTable() {
         String bore = modeOf(TestParts.BORED_PLATE, PlanningStore.SCHUNK, TestParts.face("bored-plate", 7));
         BindingSet row = modes(TestParts.BORED_PLATE, PlanningStore.SCHUNK).get(bore).get(0);
         assertTrue(bool(row, "isValid"), "radius 15 lies in the pins' range 8–63");
-        assertFalse(bool(row, "isExecutable"));
-        // 6 mm of bore, 20 mm of pin: the pins reach into the table (or the plates hit the plate)
-        assertTrue(row.getValue("reason").stringValue().matches(".*Finger(Left|Right) hits the (table|part).*"),
-                row.getValue("reason").stringValue());
+        assertTrue(bool(row, "isExecutable"), String.valueOf(row.getValue("reason")));
+        List<BindingSet> terms = kb.select(SparqlFiles.appendValues(kb.files.read("planning/score-terms.rq"), "?mode",
+                List.of("<" + bore + ">")));
+        int lengths = 0;
+        for (BindingSet t : terms) {
+            if (t.getValue("term").stringValue().equals("padContactLength")) {
+                assertEquals(5.0, ((Literal) t.getValue("value")).doubleValue(), 1e-6, t.toString());
+                lengths++;
+            }
+        }
+        assertTrue(lengths > 0, "the poses carry their contact length");
     }
 
     @Test

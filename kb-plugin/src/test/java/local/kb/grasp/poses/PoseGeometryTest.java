@@ -156,7 +156,8 @@ class PoseGeometryTest {
      * and the flanged shaft stand upright: their planar pairs have a face on the table, and the
      * V-notch must run along the shaft, but the left finger's notch ends in a cap at 40 mm with a
      * solid pin beyond it, right where an upright shaft continues (the flange is too short: the
-     * fingers reach into the table): valid, not executable.
+     * fingers reach into the table, or, slid up to clear it, touch too little of it): valid, not
+     * executable.
      */
     @org.junit.jupiter.api.Test
     void whichDemoPartsTheSchunkCanHold() {
@@ -175,7 +176,13 @@ class PoseGeometryTest {
                 // 10 mm flange is shorter than the fingers, which then reach into the table
                 boolean longShaft = b.getValue("capability").stringValue().contains("VShapedNotch")
                         && !b.getValue("condition").stringValue().endsWith("Face2");
-                assertTrue(longShaft ? reason.contains("FingerLeft hits the part") : reason.contains("hits the table"),
+                // planar pairs lying flat (top and bottom) are refused before sampling: a finger would go under the part
+                boolean flatPair = b.getValue("capability").stringValue().contains("PlanarParallel");
+                assertTrue(longShaft ? reason.contains("FingerLeft hits the part")
+                        : flatPair ? reason.contains("the faces lie flat") && reason.contains("into the table")
+                        // the flange: the left notch begins 20 mm above the finger tip (the pin below it), so
+                        // with the tips above the table it does not reach the 10 mm flange
+                        : reason.contains("hits the table") || reason.contains("the contacts miss the face"),
                         part + " " + b.getValue("mode") + ": " + reason);
             }
         }

@@ -70,6 +70,62 @@ final class TestParts {
         return OntoBrepWriter.partDocument("BoredPlate", "Bored plate", "bored-plate", b);
     }
 
+    static final String HEX_NUT = PlanningStore.GRASP + "HexNut";
+    /** A hex nut M10: 17 mm across flats, 8 mm tall, bore radius 4.25; its flats face ±x, ±(x ± √3 y)/2. */
+    static final double NUT_ACROSS_FLATS = 17, NUT_HEIGHT = 8, NUT_BORE = 4.25;
+
+    /**
+     * The hex nut lying flat: corners on a circle of radius 17/√3 at 30° + k·60° (so the flats face
+     * 0°, 60°, …). Faces: 1 bottom, 2 top (each with the bore's circle), 3–8 the flats (face 3 + k
+     * faces k·60°), 9 the bore.
+     */
+    static String hexNut() {
+        Brep b = new Brep();
+        double r = NUT_ACROSS_FLATS / Math.sqrt(3), h = NUT_HEIGHT;
+        Vec3[] lo = new Vec3[6], hi = new Vec3[6];
+        for (int k = 0; k < 6; k++) {
+            double t = Math.toRadians(30 + 60 * k);
+            lo[k] = v(r * Math.cos(t), r * Math.sin(t), 0).rounded();
+            hi[k] = v(lo[k].x(), lo[k].y(), h);
+        }
+        Brep.Edge c0 = b.circle(v(0, 0, 0), Vec3.Z, Vec3.X, NUT_BORE), c1 = b.circle(v(0, 0, h), Vec3.Z, Vec3.X, NUT_BORE);
+        b.planarFace(Vec3.Z.neg(), false, null, List.of(loop(b, lo), List.of(c0)));
+        b.planarFace(Vec3.Z, false, null, List.of(loop(b, hi), List.of(c1)));
+        for (int k = 0; k < 6; k++) {
+            // the flat between corners k−1 and k faces (k·60°)
+            int j = (k + 5) % 6;
+            double t = Math.toRadians(60 * k);
+            b.polygonFace(v(Math.cos(t), Math.sin(t), 0), false, lo[j], lo[k], hi[k], hi[j]);
+        }
+        b.cylindricalFace(v(0, 0, 0), Vec3.Z, Vec3.X, NUT_BORE, false, c0, c1, b.line(v(NUT_BORE, 0, 0), v(NUT_BORE, 0, h)));
+        return OntoBrepWriter.partDocument("HexNut", "Hex nut M10", "hex-nut", b);
+    }
+
+    static final String UPRIGHT_CYLINDER = PlanningStore.GRASP + "UprightCylinder";
+    static final String ROD = PlanningStore.GRASP + "Rod";
+    static final String STEEL_CUBE = PlanningStore.GRASP + "SteelCube";
+    static final String ALUMINIUM_CUBE = PlanningStore.GRASP + "AluminiumCube";
+
+    /** Ø40 × 50, standing on its end: faces 1 lateral, 2 bottom, 3 top. */
+    static String uprightCylinder() {
+        return OntoBrepWriter.partDocument("UprightCylinder", "Upright cylinder", "upright-cylinder",
+                local.kb.grasp.parts.Solids.cylinder(0, 0, 20, 0, 50, java.util.Set.of()));
+    }
+
+    /** Ø10 × 200, drawn standing on its end (as CAD draws a turned part): faces 1 lateral, 2 bottom, 3 top. */
+    static String rod() {
+        return OntoBrepWriter.partDocument("Rod", "Rod 10 x 200", "rod",
+                local.kb.grasp.parts.Solids.cylinder(0, 0, 5, 0, 200, java.util.Set.of()));
+    }
+
+    /** An 80 mm cube [0,80]³ of the given material (a smerobotics:Material's local name): faces as Solids.box. */
+    static String cube80(String name, String material) {
+        String doc = OntoBrepWriter.partDocument(name, name, local.kb.grasp.parts.Solids.stem(name),
+                local.kb.grasp.parts.Solids.box(0, 80, 0, 80, 0, 80, java.util.Set.of()));
+        return doc + "\n<" + PlanningStore.GRASP + name + "> <" + PlanningStore.SMEROBOTICS + "material> <"
+                + PlanningStore.SMEROBOTICS + material + "> .\n";
+    }
+
     private static List<Brep.Edge> loop(Brep b, Vec3... corners) {
         List<Brep.Edge> edges = new java.util.ArrayList<>();
         for (int i = 0; i < corners.length; i++) {

@@ -125,7 +125,7 @@ class MatchingTest {
         assertEquals(9, modes.size(), modes::toString);
         assertEquals(9, valid(modes).size(), modes::toString);
         List<Double> expectedRanking = List.of(
-                score(20, 3, 30),          // V-notch on the half cylinder r=20
+                score(20, 3.6, 30),        // V-notch on the half cylinder r=20
                 score(40, 0, 110),         // outside, y faces 40 apart
                 score(30, 0, 110), score(30, 0, 110),
                 score(20, 20, 130), score(20, 20, 130), // inside the window, on the range's lower bound
