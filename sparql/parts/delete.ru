@@ -14,7 +14,7 @@ PREFIX smerobotics: <http://kb.local/rest/kb/smerobotics.owl#>
 PREFIX swdl: <http://kb.local/rest/kb/swdl.owl#>
 
 # 0. its planning results (as planning/forget.ru: grasp modes with poses, link placements, matrices,
-#    directions, score terms) and the operator's saved grasps of it
+#    directions, score terms), the operator's saved grasps of it and its resting placements
 DELETE { ?node ?p ?o }
 WHERE {
   VALUES ?object { }
@@ -26,6 +26,12 @@ WHERE {
   UNION
   {
     ?node a grasp:SelectedGrasp ; grasp:forObject ?object .
+  }
+  UNION
+  {
+    # its resting placements (annotation/30-resting-placements.ru) with their matrices
+    ?placement grasp:placementOf ?object .
+    ?placement grasp:transformation? ?node .
   }
   ?node ?p ?o .
 } ;

@@ -43,6 +43,11 @@ public final class PlanValue implements Function {
         if (value == null) {
             throw new FaceFunction.NoValue(getURI() + ": no " + name.getLabel());
         }
+        return toValue(vf, value);
+    }
+
+    /** A plan's or placement list's field as an RDF value: boolean, integer, double, IRI or string. */
+    static Value toValue(ValueFactory vf, Object value) {
         if (value instanceof Boolean b) {
             return vf.createLiteral(b);
         }

@@ -26,6 +26,8 @@ public final class GraspFunctionsForJena {
         registry.put(KBF.ANTIPARALLEL_GAP.stringValue(), JenaAntiparallelGap.class);
         registry.put(KBF.GRASP_PLAN.stringValue(), JenaGraspPlan.class);
         registry.put(KBF.PLAN_VALUE.stringValue(), JenaPlanValue.class);
+        registry.put(KBF.RESTING_PLACEMENTS.stringValue(), JenaRestingPlacements.class);
+        registry.put(KBF.PLACEMENT_VALUE.stringValue(), JenaPlacementValue.class);
         alias(registry, OFN.POW.stringValue(), MATH.POW.stringValue());
         alias(registry, OFN.SQRT.stringValue(), MATH.SQRT.stringValue());
         alias(registry, OFN.ACOS.stringValue(), MATH.ACOS.stringValue());

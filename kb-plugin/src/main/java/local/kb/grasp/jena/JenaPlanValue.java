@@ -39,6 +39,11 @@ public final class JenaPlanValue extends FunctionBase {
         if (value == null) {
             throw new ExprEvalException("kbf:planValue: no " + args.get(1).getString());
         }
+        return toNode(value);
+    }
+
+    /** A plan's or placement list's field as a Jena value. */
+    static NodeValue toNode(Object value) {
         if (value instanceof Boolean b) {
             return NodeValue.makeBoolean(b);
         }

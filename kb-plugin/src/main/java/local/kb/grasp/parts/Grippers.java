@@ -142,7 +142,8 @@ public final class Grippers {
             GRASP.NAMESPACE + "PlanarParallelFromOutsideGrasp-SchunkWSG50-110",
             GRASP.NAMESPACE + "PlanarParallelFromInsideGrasp-SchunkWSG50-110",
             GRASP.NAMESPACE + "CylindricalParallelFromInsideGrasp-SchunkWSG50-110",
-            GRASP.NAMESPACE + "VShapedNotchFromOutsideGrasp-SchunkWSG50-110"};
+            GRASP.NAMESPACE + "VShapedNotchFromOutsideGrasp-SchunkWSG50-110",
+            GRASP.NAMESPACE + "PlanarParallelOnCylinderFromOutsideGrasp-SchunkWSG50-110"};
         for (String c : caps) doc.addIri(SCHUNK, GRASP.HAS_GRASPING_CAPABILITY.stringValue(), c);
         for (String l : new String[] {body, left, right}) doc.addIri(SCHUNK, SWDL.SUCCEEDING_LINK.stringValue(), l);
         approachAxis(doc, SCHUNK, gns + "ApproachAxis");
@@ -174,6 +175,10 @@ public final class Grippers {
         capability(doc, caps[3], "VShapedNotchFromOutsideGrasp", "V-shaped notch from outside",
                 GRASP.NAMESPACE + "SchunkWSG50-110Gearbox_VShapedNotchClosingRange", CAD.RADIUS.stringValue(), VNOTCH_MIN_RADIUS, 30, RDTM_METHOD,
                 new FaceList(left, fl, LEFT_NOTCH, LEFT_CAP), new FaceList(right, fr, RIGHT_NOTCH, 0));
+        // the flat pads on a shaft: its diameter within the jaw's 0–110 mm, as for two planar faces
+        capability(doc, caps[4], "PlanarParallelOnCylinderFromOutsideGrasp", "Flat pads on a cylinder from outside",
+                GRASP.NAMESPACE + "SchunkWSG50-110Gearbox_PadsOnCylinderClosingRange", CAD.RADIUS.stringValue(), 0.5,
+                SCHUNK_JAW_TRAVEL, RDTM_METHOD, new FaceList(left, fl, LEFT_INNER, 0), new FaceList(right, fr, RIGHT_INNER, 0));
 
         OntoBrepWriter.writeShape(doc, ns("schunk-wsg50-110-body"), schunkBody());
         OntoBrepWriter.writeShape(doc, ns(fl), finger(true));

@@ -24,6 +24,7 @@ public final class GraspPlans {
     private static final List<String> CAPABILITY_CLASSES = List.of(
             GRASP.PLANAR_PARALLEL_FROM_OUTSIDE_GRASP.stringValue(), GRASP.PLANAR_PARALLEL_FROM_INSIDE_GRASP.stringValue(),
             GRASP.CYLINDRICAL_PARALLEL_FROM_INSIDE_GRASP.stringValue(), GRASP.VSHAPED_NOTCH_FROM_OUTSIDE_GRASP.stringValue(),
+            GRASP.PLANAR_PARALLEL_ON_CYLINDER_FROM_OUTSIDE_GRASP.stringValue(),
             GRASP.PLANAR_SURFACE_VACUUM_SUCTION_GRASP.stringValue());
 
     private static final Map<Object, Map<String, Object>> BY_SCOPE = Collections.synchronizedMap(new WeakHashMap<>());

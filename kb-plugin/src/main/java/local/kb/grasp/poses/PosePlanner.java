@@ -98,6 +98,9 @@ public final class PosePlanner {
             if (capabilityClass.equals(GRASP.VSHAPED_NOTCH_FROM_OUTSIDE_GRASP.stringValue())) {
                 return new AlongAxis(pads, condition, false).plan();
             }
+            if (capabilityClass.equals(GRASP.PLANAR_PARALLEL_ON_CYLINDER_FROM_OUTSIDE_GRASP.stringValue())) {
+                return new PadsOnCylinder(pads, condition).plan();
+            }
             if (capabilityClass.equals(GRASP.PLANAR_SURFACE_VACUUM_SUCTION_GRASP.stringValue())) {
                 return new Suction(pads, condition).plan();
             }
@@ -990,6 +993,190 @@ public final class PosePlanner {
 
     private double distanceToFace(double[] point, FaceGeometry face, double cap) {
         return faceMeshes.computeIfAbsent(face, f -> new TriangleMesh(f.triangleArray())).distance(point, cap);
+    }
+
+    // ------------------------------------------------------------------ flat pads on a shaft
+
+    /**
+     * Flat pads pinching a shaft from outside: the closing direction w turns about the axis, the pads
+     * touch the shaft along the two lines at ±r·w; the gripper approaches across the axis (±u × w) or
+     * along it (±u), at positions along the face's extent. Slid along the axis (or back along the
+     * approach, for a shaft lying down) to keep the tips off the table, and sideways where the line
+     * would run in a pad's notch.
+     */
+    private final class PadsOnCylinder extends Kind {
+        private final List<GripperModel.Pad> pads;
+        private Geometry[] padRegions;
+        private double[] u, p0;
+        private double r, t0, t1;
+
+        PadsOnCylinder(List<GripperModel.Pad> pads, Condition condition) {
+            super(condition);
+            this.pads = pads;
+        }
+
+        @Override
+        void sample() {
+            FaceGeometry face = condition.faces().get(0);
+            if (!(face.surface() instanceof Surface.Cylinder cyl) || cyl.axis() == null || cyl.position() == null) {
+                throw new PlanningException("face " + face.name() + " is not on a cylinder with an axis");
+            }
+            joint = fingerJoint(pads);
+            u = Vec.unit(v(cyl.axis()));
+            p0 = v(cyl.position());
+            r = cyl.radius();
+            double[] tri = face.triangleArray();
+            t0 = Double.POSITIVE_INFINITY;
+            t1 = Double.NEGATIVE_INFINITY;
+            for (int i = 0; i < tri.length; i += 3) {
+                double t = Vec.dot(Vec.sub(Vec.at(tri, i), p0), u);
+                t0 = Math.min(t0, t);
+                t1 = Math.max(t1, t);
+            }
+            GripperModel.Pad left = pads.get(0), right = pads.get(1);
+            double[] c = left.link().placement().direction(v(left.faces().get(0).outwardNormal()));
+            double[] cl = left.centroid(), cr = right.centroid();
+            DoubleUnaryOperator separation = q -> Math.abs(Vec.dot(c,
+                    Vec.sub(right.link().at(q).point(cr), left.link().at(q).point(cl))));
+            double q = solve(x -> separation.applyAsDouble(x) - 2 * r, joint.lower(), joint.upper());
+            if (Double.isNaN(q)) {
+                drop(String.format(Locale.ROOT, "a shaft of diameter %.3f mm is beyond what the fingers' joints reach", 2 * r));
+                return;
+            }
+            boolean releaseByOpening = Vec.dot(c, left.link().joint().axis()) < 0;
+            double qPre = preGrasp(q, releaseByOpening, joint);
+            double[] jaw = Vec.scale(Vec.add(left.link().at(q).point(cl), right.link().at(q).point(cr)), 0.5);
+            double[] approachAxis = orthogonalTo(c, gripper.approachAxis);
+            padRegions = new Geometry[] {padRegion(left), padRegion(right)};
+            double length = t1 - t0;
+            double m = Math.min(MARGIN, length / 4);
+            List<Double> positions = new ArrayList<>();
+            for (double t : new double[] {t0 + m, (t0 + t1) / 2, t1 - m}) {
+                if (positions.stream().noneMatch(x -> Math.abs(x - t) < 1e-6)) {
+                    positions.add(t);
+                }
+            }
+            double[] w0 = Vec.perpendicular(u);
+            java.util.Set<String> seen = new java.util.HashSet<>();
+            for (int p = 0; p < positions.size(); p++) {
+                double[] centre = Vec.addScaled(p0, u, positions.get(p));
+                for (int k = 0; k < ANGLE_STEPS; k++) {
+                    double[] w = Vec.rotate(w0, u, 2 * Math.PI * k / ANGLE_STEPS);
+                    double[] across = Vec.cross(u, w);
+                    double[][] approaches = {across, Vec.neg(across), Vec.neg(u), u};
+                    for (int s = 0; s < approaches.length; s++) {
+                        double[] approach = approaches[s];
+                        // the left pad lies on the +w side, facing the axis
+                        double[][] rot = rotation(c, approachAxis, Vec.neg(w), approach);
+                        Rigid pose = place(rot, jaw, centre);
+                        Candidate cand = new Candidate(String.format(Locale.ROOT, "p%d-r%02d-%c", p + 1, k, "xyab".charAt(s)),
+                                pose, q, qPre, approach, centre);
+                        double[] freedom = Math.abs(Vec.dot(u, part.up)) > 0.05 ? u : approach;
+                        cand = cand.shifted(lift(pose, q, qPre, approach, freedom));
+                        double[] j = cand.jawCentre();
+                        if (!seen.add(String.format(Locale.ROOT, "%.3f %.3f %.3f %d %d", j[0], j[1], j[2], k, s))) {
+                            continue;
+                        }
+                        if (lineContact(cand, w) < minLineContact()) {
+                            // the line runs in a notch of a pad: beside it (along the pads' width)
+                            double[] sideways = Vec.cross(approach, w);
+                            if (Math.abs(Vec.dot(sideways, part.up)) < 0.05) {
+                                cand = slide(cand, w, sideways);
+                            }
+                        }
+                        candidates.add(cand);
+                    }
+                }
+            }
+        }
+
+        /** Slid along {@code dir} (within ±22 mm, 2 mm steps) to where the shorter contact line is longest. */
+        private Candidate slide(Candidate cand, double[] w, double[] dir) {
+            Candidate best = cand;
+            double bestLength = lineContact(cand, w);
+            for (int i = 1; i <= 11; i++) {
+                for (int sign = -1; sign <= 1; sign += 2) {
+                    Candidate moved = cand.shifted(Vec.scale(dir, sign * 2.0 * i));
+                    double length = lineContact(moved, w);
+                    if (length > bestLength + 1e-9) {
+                        best = moved;
+                        bestLength = length;
+                    }
+                }
+            }
+            return best;
+        }
+
+        /** The closing direction of a candidate: where the left pad lies from the axis. */
+        private double[] closing(Candidate cand) {
+            GripperModel.Pad left = pads.get(0);
+            return Vec.neg(cand.pose().then(left.link().at(cand.q())).direction(v(left.faces().get(0).outwardNormal())));
+        }
+
+        /** The shorter of the two pads' contact lines with the shaft (mm): the lines at ±r·w clipped by each pad. */
+        private double lineContact(Candidate cand, double[] w) {
+            double shortest = Double.POSITIVE_INFINITY;
+            for (int i = 0; i < 2; i++) {
+                shortest = Math.min(shortest, line(cand, i, w).getLength());
+            }
+            return shortest;
+        }
+
+        /** Pad i's contact with the shaft: the line at (i = 0: +, 1: −) r·w, clipped by the pad's region (its face's 2D frame). */
+        private Geometry line(Candidate cand, int i, double[] w) {
+            GripperModel.Pad pad = pads.get(i);
+            Rigid toLink = cand.pose().then(pad.link().at(cand.q())).inverse();
+            double side = i == 0 ? r : -r;
+            PlanarProjection frame = pad.faces().get(0).projection();
+            Coordinate[] ends = new Coordinate[2];
+            double[] ts = {t0, t1};
+            for (int e = 0; e < 2; e++) {
+                double[] pt = toLink.point(Vec.addScaled(Vec.addScaled(p0, u, ts[e]), w, side));
+                double[] ab = frame.project(pt[0], pt[1], pt[2]);
+                ends[e] = new Coordinate(ab[0], ab[1]);
+            }
+            return padRegions[i].intersection(padRegions[i].getFactory().createLineString(ends));
+        }
+
+        private double minLineContact() {
+            return Math.max(gripper.limits.minContactLength(), Math.sqrt(gripper.limits.minContactArea()));
+        }
+
+        @Override
+        Contact contact(Candidate cand) {
+            double[] w = closing(cand);
+            double shortest = Double.POSITIVE_INFINITY;
+            double[] centre = new double[3];
+            for (int i = 0; i < 2; i++) {
+                Geometry g = line(cand, i, w);
+                shortest = Math.min(shortest, g.getLength());
+            }
+            // the contact's centre: on the axis, halfway along the left pad's line
+            Geometry g = line(cand, 0, w);
+            if (!g.isEmpty()) {
+                var c2 = g.getCentroid().getCoordinate();
+                GripperModel.Pad pad = pads.get(0);
+                double[] onPad = cand.pose().then(pad.link().at(cand.q())).point(v(pad.faces().get(0).projection().point(c2.x, c2.y)));
+                centre = Vec.addScaled(onPad, w, -r);
+            } else {
+                centre = cand.jawCentre();
+            }
+            // both lines must lie on the face: a partial cylinder holds them only where it is
+            double tolerance = Math.max(0.05, 0.01 * r);
+            boolean enough = shortest >= minLineContact()
+                    && distanceToFace(Vec.addScaled(centre, w, r), condition.faces().get(0), 1) <= tolerance
+                    && distanceToFace(Vec.addScaled(centre, w, -r), condition.faces().get(0), 1) <= tolerance;
+            double padLength = Math.min(padRegions[0].getEnvelopeInternal().getWidth(), padRegions[0].getEnvelopeInternal().getHeight());
+            return new Contact(new ModePlan.Term("padContactLength", shortest), Math.min(1, shortest / Math.max(1e-9, Math.min(t1 - t0, padLength))),
+                    Double.NaN, Double.NaN, centre, w, shortest / 4, enough);
+        }
+
+        @Override
+        String tooLittleContact(int count, double best) {
+            return String.format(Locale.ROOT, "the pads touch the shaft along at most %s mm where the fingers are free of the part "
+                    + "and %s mm above the table, at least %s mm needed (%d collision-free poses)", round(best),
+                    GripHold.number(gripper.limits.tableClearance()), round(minLineContact()), count);
+        }
     }
 
     // ------------------------------------------------------------------ vacuum suction

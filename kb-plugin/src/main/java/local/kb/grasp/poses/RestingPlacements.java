@@ -107,8 +107,8 @@ public final class RestingPlacements {
      * apart.</li>
      * <li>{@code toTable}: the smallest rotation taking the down normal to −z (for +z: half a turn
      * about x), then the shift along z that puts the lowest vertex on z = 0; no x/y shift.</li>
-     * <li>Order: stability descending, then tipping angle descending, then down normal
-     * lexicographically (each rounded to 1e-9, so that rounding noise does not decide).</li>
+     * <li>Order: stability descending, then tipping angle descending, then the nearest to standing as
+     * drawn (the down normal's z ascending), then down normal lexicographically (each rounded to 1e-9, so that rounding noise does not decide).</li>
      * </ul>
      *
      * @param triangles the closed part mesh, 9 doubles per triangle
@@ -158,6 +158,8 @@ public final class RestingPlacements {
         List<Placement> unranked = rolled(faces, next, share, total, points, index);
         unranked.sort(Comparator.comparingLong((Placement p) -> -rounded(p.stability()))
                 .thenComparingLong(p -> -rounded(p.tippingAngle()))
+                // equally stable (a cube's faces): as drawn first, the way the designer put it
+                .thenComparingLong(p -> rounded(p.downNormal()[2]))
                 .thenComparing(p -> p.downNormal(), RestingPlacements::compareNormals));
         List<Placement> ranked = new ArrayList<>(unranked.size());
         for (Placement p : unranked) {

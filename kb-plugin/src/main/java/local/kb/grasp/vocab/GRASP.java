@@ -18,6 +18,7 @@ public final class GRASP {
     public static final IRI PLANAR_PARALLEL_FROM_INSIDE_GRASP = iri("PlanarParallelFromInsideGrasp");
     public static final IRI CYLINDRICAL_PARALLEL_FROM_INSIDE_GRASP = iri("CylindricalParallelFromInsideGrasp");
     public static final IRI VSHAPED_NOTCH_FROM_OUTSIDE_GRASP = iri("VShapedNotchFromOutsideGrasp");
+    public static final IRI PLANAR_PARALLEL_ON_CYLINDER_FROM_OUTSIDE_GRASP = iri("PlanarParallelOnCylinderFromOutsideGrasp");
     public static final IRI PLANAR_SURFACE_VACUUM_SUCTION_GRASP = iri("PlanarSurfaceVacuumSuctionGrasp");
     public static final IRI FACE_LIST = iri("FaceList");
     public static final IRI VALUE_CHECK = iri("ValueCheck");

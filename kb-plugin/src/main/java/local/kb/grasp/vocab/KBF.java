@@ -15,6 +15,8 @@ public final class KBF {
     public static final IRI ANTIPARALLEL_GAP = iri("antiparallelGap");
     public static final IRI GRASP_PLAN = iri("graspPlan");
     public static final IRI PLAN_VALUE = iri("planValue");
+    public static final IRI RESTING_PLACEMENTS = iri("restingPlacements");
+    public static final IRI PLACEMENT_VALUE = iri("placementValue");
 
     private KBF() {}
 

@@ -141,6 +141,7 @@ class OntologyFilesTest {
                 "PlanarParallelFromInsideGrasp", "TwoParallelPlanarFacesInwards",
                 "CylindricalParallelFromInsideGrasp", "CylindricalFaceInwards",
                 "VShapedNotchFromOutsideGrasp", "CylindricalFaceOutwards",
+                "PlanarParallelOnCylinderFromOutsideGrasp", "CylindricalFaceOutwards",
                 "PlanarSurfaceVacuumSuctionGrasp", "PlanarFaceOutwards");
         String q = "PREFIX owl: <http://www.w3.org/2002/07/owl#> PREFIX rdfs: <http://www.w3.org/2000/01/rdf-schema#>\n"
                 + "PREFIX grasp: <" + g + ">\n"
@@ -190,7 +191,10 @@ class OntologyFilesTest {
                 }
             }
         });
-        assertEquals(9, facesPerList.size(), facesPerList.toString());
+        assertEquals(11, facesPerList.size(), facesPerList.toString());
+        assertEquals(facesPerList.get("PlanarParallelFromOutsideGrasp-SchunkWSG50-110_FaceListFingerRight"),
+                facesPerList.get("PlanarParallelOnCylinderFromOutsideGrasp-SchunkWSG50-110_FaceListFingerRight"),
+                "the flat pads on a shaft are the pads of the planar grasp");
         assertEquals(Set.of("http://kb.local/rest/kb/cad/schunk-wsg50-110-finger-left.owl#Face6",
                 "http://kb.local/rest/kb/cad/schunk-wsg50-110-finger-left.owl#Face7"),
                 facesPerList.get("VShapedNotchFromOutsideGrasp-SchunkWSG50-110_FaceListFingerLeft"));
@@ -204,6 +208,8 @@ class OntologyFilesTest {
                 // the notch: 90°, 5 mm deep, its flanks meeting the inner face at ±5 mm: a shaft stays clear of the
                 // other finger only when r·√2 > 5 (r > 3.54 mm)
                 "grasp:SchunkWSG50-110Gearbox_VShapedNotchClosingRange", "3.6..30.0 " + cad + "radius scored",
+                // flat pads on a shaft: its diameter within the jaw's 0–110 mm (r from 0.5 mm up)
+                "grasp:SchunkWSG50-110Gearbox_PadsOnCylinderClosingRange", "0.5..55.0 " + cad + "radius scored",
                 "grasp:VacuumGripperSC30_SuctionAreaRange", "706.858347..1000000.0 " + cad + "area"), ranges);
     }
 

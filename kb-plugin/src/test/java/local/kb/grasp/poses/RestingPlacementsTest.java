@@ -193,8 +193,8 @@ class RestingPlacementsTest {
      * <li>y = 0, y = 30: the pentagon seen from 15 mm: 0.2436 each, tipping atan(18.64/15);</li>
      * <li>back and bottom (mirror images across x = z): 0.1700 each, tipping atan(15/18.64).</li>
      * </ul>
-     * Order: y0, y30 (tie, normal (0,−1,0) first), slant, back (tie with bottom, (−1,0,0) before
-     * (0,0,−1)), bottom.
+     * Order: y0, y30 (tie, normal (0,−1,0) first), slant, bottom (tie with back: standing as drawn,
+     * down normal (0,0,−1), first), back.
      */
     @Test
     void lShapeRestsOnFiveHullFacesTheSlantWithoutSupportFaces() {
@@ -215,8 +215,8 @@ class RestingPlacementsTest {
             {v(0, -1, 0), List.of("y0"), pentagon, Math.atan(c / 15)},
             {v(0, 1, 0), List.of("y30"), pentagon, Math.atan(c / 15)},
             {v(s, 0, s), List.of(), slant, Math.atan(15 / slantHeight)},
-            {v(-1, 0, 0), List.of("x0"), back, Math.atan(15 / c)},
-            {v(0, 0, -1), List.of("z0"), back, Math.atan(15 / c)}};
+            {v(0, 0, -1), List.of("z0"), back, Math.atan(15 / c)},
+            {v(-1, 0, 0), List.of("x0"), back, Math.atan(15 / c)}};
         assertEquals(expected.length, ps.size());
         for (int i = 0; i < expected.length; i++) {
             Placement p = ps.get(i);

@@ -36,6 +36,7 @@ class MatchingTest {
     private static final String FROM_INSIDE = GRASP + "PlanarParallelFromInsideGrasp-SchunkWSG50-110";
     private static final String CYLINDER_INSIDE = GRASP + "CylindricalParallelFromInsideGrasp-SchunkWSG50-110";
     private static final String V_NOTCH = GRASP + "VShapedNotchFromOutsideGrasp-SchunkWSG50-110";
+    private static final String PADS_ON_CYLINDER = GRASP + "PlanarParallelOnCylinderFromOutsideGrasp-SchunkWSG50-110";
     private static final String SUCTION = GRASP + "PlanarSurfaceVacuumSuctionGrasp-SC30";
 
     /** Annotated once for the read-only tests; tests that change data make their own. */
@@ -122,11 +123,12 @@ class MatchingTest {
     @Test
     void graspDevObjMatchesEveryCapabilityAndRanksByScore() {
         List<GraspMode> modes = planner.plan(object("GraspDevObj"), SCHUNK);
-        assertEquals(9, modes.size(), modes::toString);
-        assertEquals(9, valid(modes).size(), modes::toString);
+        assertEquals(10, modes.size(), modes::toString);
+        assertEquals(10, valid(modes).size(), modes::toString);
         List<Double> expectedRanking = List.of(
                 score(20, 3.6, 30),        // V-notch on the half cylinder r=20
                 score(40, 0, 110),         // outside, y faces 40 apart
+                score(20, 0.5, 55),        // flat pads on the half cylinder r=20 (diameter within 0–110)
                 score(30, 0, 110), score(30, 0, 110),
                 score(20, 20, 130), score(20, 20, 130), // inside the window, on the range's lower bound
                 score(8, 8, 63),           // cylindrical inside the bore r=8, lower bound
@@ -137,7 +139,8 @@ class MatchingTest {
         }
         assertEquals(V_NOTCH, modes.get(0).capability());
         assertEquals(List.of(face("grasp-dev-obj", 6)), List.copyOf(modes.get(0).faces()));
-        assertEquals(CYLINDER_INSIDE, modes.get(6).capability());
+        assertEquals(PADS_ON_CYLINDER, modes.get(2).capability());
+        assertEquals(CYLINDER_INSIDE, modes.get(7).capability());
         assertEquals(2, modes.stream().filter(m -> m.capability().equals(FROM_INSIDE)).count());
     }
 
@@ -155,13 +158,18 @@ class MatchingTest {
     @Test
     void bearingRingAndFlangedShaft() {
         List<GraspMode> ring = planner.plan(object("BearingRing"), SCHUNK);
-        assertEquals(3, valid(ring).size(), ring::toString);
-        assertEquals(score(20, 8, 63), ring.get(0).score().getAsDouble(), 1e-9);
-        assertEquals(CYLINDER_INSIDE, ring.get(0).capability());
+        assertEquals(4, valid(ring).size(), ring::toString);
+        // the flat pads on the ring's outside (r = 30) first, then the pins in its bore (r = 20)
+        assertEquals(score(30, 0.5, 55), ring.get(0).score().getAsDouble(), 1e-9);
+        assertEquals(PADS_ON_CYLINDER, ring.get(0).capability());
+        assertEquals(score(20, 8, 63), ring.get(1).score().getAsDouble(), 1e-9);
+        assertEquals(CYLINDER_INSIDE, ring.get(1).capability());
 
+        // flange r = 30 and shaft r = 10: pads and notch on each, the two discs 70 apart (outside)
         List<GraspMode> shaft = planner.plan(object("FlangedShaft"), SCHUNK);
-        assertEquals(4, valid(shaft).size(), shaft::toString);
-        assertEquals(score(70, 0, 110), shaft.get(0).score().getAsDouble(), 1e-9);
+        assertEquals(6, valid(shaft).size(), shaft::toString);
+        assertEquals(score(30, 0.5, 55), shaft.get(0).score().getAsDouble(), 1e-9);
+        assertEquals(score(70, 0, 110), shaft.get(1).score().getAsDouble(), 1e-9);
     }
 
     @Test
@@ -195,8 +203,8 @@ class MatchingTest {
         String query = SparqlFiles.appendValues(kb.files.read("planning/matches.rq"), "(?object ?gripper)",
                 List.of("(<" + object("GraspDevObj") + "> <" + SCHUNK + ">)"));
         List<BindingSet> rows = QueryResults.asList(kb.connection.prepareTupleQuery(query).evaluate());
-        // 9 matches, each capability has one value check and no face is noGrasp: one row each
-        assertEquals(9, rows.size());
+        // 10 matches, each capability has one value check and no face is noGrasp: one row each
+        assertEquals(10, rows.size());
         for (BindingSet row : rows) {
             assertTrue(row.hasBinding("valuePassesCheck"), row::toString);
             assertTrue(row.hasBinding("graspCapI") && row.hasBinding("geoCondI") && row.hasBinding("matchingGeoCond"));

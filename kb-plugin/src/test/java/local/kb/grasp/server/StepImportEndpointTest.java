@@ -213,6 +213,7 @@ class StepImportEndpointTest {
         assertConditions(List.of(c("TwoParallelPlanarFacesOutwards", 75, 64 * PI), c("CylindricalFaceOutwards", 15),
                 c("CylindricalFaceInwards", 6), c("PlanarFaceOutwards", 189 * PI), c("PlanarFaceOutwards", 64 * PI)), conditions(shaft));
         assertMatches(Map.of("PlanarParallelFromOutsideGrasp", new int[] {1, 0}, "VShapedNotchFromOutsideGrasp", new int[] {1, 0},
+                "PlanarParallelOnCylinderFromOutsideGrasp", new int[] {1, 0},
                 "CylindricalParallelFromInsideGrasp", new int[] {0, 1}), schunkMatches(shaft));
     }
 
@@ -235,8 +236,8 @@ class StepImportEndpointTest {
         annotate(cylinder);
         assertConditions(List.of(c("TwoParallelPlanarFacesOutwards", 50, 400 * PI), c("CylindricalFaceOutwards", 20),
                 c("PlanarFaceOutwards", 400 * PI), c("PlanarFaceOutwards", 400 * PI)), conditions(cylinder));
-        assertMatches(Map.of("PlanarParallelFromOutsideGrasp", new int[] {1, 0}, "VShapedNotchFromOutsideGrasp", new int[] {1, 0}),
-                schunkMatches(cylinder));
+        assertMatches(Map.of("PlanarParallelFromOutsideGrasp", new int[] {1, 0}, "VShapedNotchFromOutsideGrasp", new int[] {1, 0},
+                "PlanarParallelOnCylinderFromOutsideGrasp", new int[] {1, 0}), schunkMatches(cylinder));
     }
 
     @Test
