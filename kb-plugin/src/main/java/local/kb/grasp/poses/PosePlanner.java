@@ -44,6 +44,8 @@ public final class PosePlanner {
     static final int ANGLE_STEPS = 16;
     /** How far (mm) each finger stands off its contact before closing: the pre-grasp opening. */
     static final double RELEASE = 10;
+    /** At most this many poses that hold are planned per mode (the most promising first). */
+    static final int MAX_POSES = 24;
     /** Clearances (mm) are measured up to this; from half of it on the approach counts as free. */
     static final double CLEARANCE_CAP = 10;
 
@@ -180,15 +182,19 @@ public final class PosePlanner {
             int littleContact = 0;
             double bestLittle = 0;
             GraspLimits limits = gripper.limits;
-            for (Candidate c : candidates) {
+            for (Candidate c : inPromisingOrder()) {
+                if (holding.size() >= MAX_POSES) {
+                    break;
+                }
+                // the contact first: it is cheap next to the swept collision checks
+                Contact contact = contact(c);
+                if (!contact.enough()) {
+                    littleContact++;
+                    bestLittle = Math.max(bestLittle, contact.term().value());
+                    continue;
+                }
                 Collisions.Hit hit = collisions.check(c.pose(), c.q(), c.qPre(), c.approach(), settings.approachDistance());
                 if (hit == null) {
-                    Contact contact = contact(c);
-                    if (!contact.enough()) {
-                        littleContact++;
-                        bestLittle = Math.max(bestLittle, contact.term().value());
-                        continue;
-                    }
                     Clearance clearance = clearance(c);
                     if (clearance.distance() < limits.minApproachClearance()) {
                         // touching on the way is no clearance: refused like a collision, with the distance
@@ -237,6 +243,25 @@ public final class PosePlanner {
                 shown.add(pose(furthest, contact(furthest), clearance(furthest).distance(), null, false, furthestHit.link(), poseWhy));
             }
             return new ModePlan(false, why.toString(), linkIris(), shown, total);
+        }
+
+        /**
+         * The candidates by what is known of them before any check: the approach's angle from the
+         * ideal one and the jaw centre's distance from the centre of mass, the two terms of the score
+         * that need no geometry (then by id: the same order on every engine). Checked in this order,
+         * the planner stops at {@link #MAX_POSES} poses that hold: the best of the rest would rarely
+         * rank first, and checking them cost most of a plan (the swept collision checks).
+         */
+        private List<Candidate> inPromisingOrder() {
+            List<Candidate> ordered = new ArrayList<>(candidates);
+            ordered.sort(Comparator.comparingLong((Candidate c) -> -Math.round(prior(c) * 1e9)).thenComparing(Candidate::id));
+            return ordered;
+        }
+
+        private double prior(Candidate c) {
+            double cos = Math.max(-1, Math.min(1, Vec.dot(c.approach(), idealApproach)));
+            double com = Vec.norm(Vec.sub(c.jawCentre(), part.centreOfMass));
+            return (1 + cos) / 2 + (1 - Math.min(1, com / part.halfDiagonal));
         }
 
         /**
@@ -657,7 +682,7 @@ public final class PosePlanner {
             boolean flip = cand.id().endsWith("-b");
             FaceGeometry[] faces = {condition.faces().get(flip ? 1 : 0), condition.faces().get(flip ? 0 : 1)};
             double area = Double.POSITIVE_INFINITY, depth = Double.POSITIVE_INFINITY, width = Double.POSITIVE_INFINITY;
-            double faceDepth = Double.POSITIVE_INFINITY, radius = 0;
+            double faceDepth = Double.POSITIVE_INFINITY;
             double[] centre = new double[3];
             double[] across = Vec.cross(nA, cand.approach());
             for (int i = 0; i < 2; i++) {
@@ -674,7 +699,6 @@ public final class PosePlanner {
                 if (patch.getArea() > 0) {
                     var c2 = patch.getCentroid().getCoordinate();
                     centre = Vec.addScaled(centre, v(frame.point(c2.x, c2.y)), 0.5);
-                    radius += meanDistance(patch) / 2;
                 }
             }
             double padArea = Math.min(padRegions[0].getArea(), padRegions[1].getArea());
@@ -686,16 +710,32 @@ public final class PosePlanner {
                 centre = cand.jawCentre();
             }
             double depthQuality = Math.min(1, depth / Math.max(1e-9, Math.min(faceDepth, padLength)));
+            // the patches' mean radius (for the friction torque) only where the weight is checked: see hold
             return new Contact(new ModePlan.Term("padContactArea", area), Math.min(1, area / padArea), depth, depthQuality,
-                    centre, nA, radius, enough);
+                    centre, nA, Double.NaN, enough);
+        }
+
+        @Override
+        GripHold.Verdict hold(Candidate cand, Contact contact) {
+            boolean flip = cand.id().endsWith("-b");
+            FaceGeometry[] faces = {condition.faces().get(flip ? 1 : 0), condition.faces().get(flip ? 0 : 1)};
+            double radius = 0;
+            for (int i = 0; i < 2; i++) {
+                GripperModel.Pad pad = pads.get(i);
+                Rigid placement = cand.pose().then(pad.link().at(cand.q()));
+                Geometry patch = Polygons.transform(padRegions[i], map(pad.faces().get(0).projection(), placement, faces[i].projection()))
+                        .intersection(faces[i].region());
+                radius += patch.getArea() > 0 ? meanDistance(patch) / 2 : 0;
+            }
+            return GripHold.pinch(part, gripper.limits, contact.closingAxis(), contact.centre(), radius);
         }
 
         @Override
         String tooLittleContact(int count, double best) {
             GraspLimits limits = gripper.limits;
-            return String.format(Locale.ROOT, "the pads touch the faces too little: at most %s mm\u00b2 where the fingers are "
-                    + "free of the part and %s mm above the table, at least %s mm\u00b2 (and %s mm along and across) needed "
-                    + "(%d collision-free poses)", round(best), GripHold.number(limits.tableClearance()),
+            return String.format(Locale.ROOT, "the pads touch the faces too little: at most %s mm\u00b2 with the finger tips "
+                    + "%s mm above the table, at least %s mm\u00b2 (and %s mm along and across) needed "
+                    + "(%d candidate poses)", round(best), GripHold.number(limits.tableClearance()),
                     GripHold.number(limits.minContactArea()), GripHold.number(limits.minContactLength()), count);
         }
     }
@@ -959,7 +999,7 @@ public final class PosePlanner {
         @Override
         String tooLittleContact(int count, double best) {
             return String.format(Locale.ROOT, "the %s touch the %s along at most %s mm with the finger tips %s mm above the table, "
-                    + "at least %s mm needed (%d collision-free poses)", pins ? "pins" : "notches", pins ? "bore" : "shaft",
+                    + "at least %s mm needed (%d candidate poses)", pins ? "pins" : "notches", pins ? "bore" : "shaft",
                     round(best), GripHold.number(gripper.limits.tableClearance()), round(minLineContact()), count);
         }
     }
@@ -1173,8 +1213,8 @@ public final class PosePlanner {
 
         @Override
         String tooLittleContact(int count, double best) {
-            return String.format(Locale.ROOT, "the pads touch the shaft along at most %s mm where the fingers are free of the part "
-                    + "and %s mm above the table, at least %s mm needed (%d collision-free poses)", round(best),
+            return String.format(Locale.ROOT, "the pads touch the shaft along at most %s mm with the finger tips "
+                    + "%s mm above the table, at least %s mm needed (%d candidate poses)", round(best),
                     GripHold.number(gripper.limits.tableClearance()), round(minLineContact()), count);
         }
     }

@@ -41,8 +41,8 @@ class GraspsPeopleTakeTest {
     @BeforeAll
     static void plan() {
         kb = new PlanningStore(TestParts.hexNut(), TestParts.cube80("SteelCube", "Steel"),
-                TestParts.cube80("AluminiumCube", "Aluminium"));
-        for (String part : List.of(TestParts.HEX_NUT, TestParts.STEEL_CUBE, TestParts.ALUMINIUM_CUBE)) {
+                TestParts.cube80("AluminiumCube", "Aluminium"), TestParts.rod(), TestParts.uprightCylinder());
+        for (String part : List.of(TestParts.HEX_NUT, TestParts.STEEL_CUBE, TestParts.ALUMINIUM_CUBE, TestParts.ROD)) {
             kb.plan(part, PlanningStore.SCHUNK);
         }
     }
@@ -134,6 +134,83 @@ class GraspsPeopleTakeTest {
                 assertTrue(((Literal) h.getValue("holds")).booleanValue(), h.toString());
             }
         }
+    }
+
+    /**
+     * The Ø10 × 200 rod is drawn standing on its end. By hand, the solid angle of an end disc seen
+     * from the centre of mass (100 mm away, radius 5) is 2π(1 − 100/√(100² + 5²)) = 0.00785 sr,
+     * 0.06 % of the sphere each: the rod lies on its side. Planned so, the Schunk holds it, every
+     * link at least the table clearance above the table in the table's frame.
+     */
+    @Test
+    void theRodLiesOnItsSideByDefaultAndIsHeldSo() {
+        String rodNs = "http://kb.local/rest/kb/cad/rod.owl#";
+        List<BindingSet> placements = kb.select(SparqlFiles.appendValues(kb.files.read("planning/placements.rq"), "?object",
+                List.of("<" + TestParts.ROD + ">")));
+        BindingSet first = placements.get(0);
+        assertEquals(1, ((Literal) first.getValue("rank")).intValue());
+        assertEquals(rodNs + "Face1", first.getValue("face").stringValue(), "rank 1 rests on the lateral face");
+        assertTrue(((Literal) first.getValue("current")).booleanValue());
+        // the table's up in the rod's frame (the matrix's third row) is across the rod's axis z
+        assertEquals(0, d(first, "a33"), 1e-9);
+        double ends = 0;
+        for (BindingSet b : placements) {
+            if (!b.getValue("face").stringValue().equals(rodNs + "Face1")) {
+                ends += d(b, "stability");
+            }
+        }
+        double disc = 2 * Math.PI * (1 - 100 / Math.sqrt(100 * 100 + 5 * 5)) / (4 * Math.PI);
+        assertEquals(2 * disc, ends, 2e-4, "the two ends (the rod's circles are polygons of 128 sides)");
+        double[] toTable = PoseGeometryTest.matrix(first, "a");
+        List<BindingSet> grasps = kb.forPair("planning/grasps.rq", TestParts.ROD, PlanningStore.SCHUNK);
+        assertFalse(grasps.isEmpty(), "the Schunk holds the lying rod");
+        assertEquals(first.getValue("placement"), grasps.get(0).getValue("placement"), "planned for the lying rod");
+        for (BindingSet g : grasps) {
+            for (Map.Entry<String, double[]> link : links(g.getValue("mode").stringValue()).get(g.getValue("pose").stringValue()).entrySet()) {
+                for (double[][] t : placed(link.getValue(), shape(link.getKey()), new double[3])) {
+                    for (double[] c : t) {
+                        assertTrue(IndependentGeometry.apply(toTable, c)[2] >= TIP_CLEARANCE - 1e-6, g.getValue("pose") + " " + link.getKey());
+                    }
+                }
+            }
+        }
+    }
+
+    /**
+     * The Ø40 × 50 cylinder would rather lie (its ends 11 % each: 2π(1 − 25/√(25² + 20²)) / 4π),
+     * so the operator stands it up: the placement on its bottom disc. That drops the plan made for
+     * the other placement; planned again, the flat pads hold it from the side (a horizontal approach).
+     */
+    @Test
+    void anUprightCylinderChosenSoIsHeldFromTheSideAndTheChoiceDropsTheOldPlan() {
+        String cylNs = "http://kb.local/rest/kb/cad/upright-cylinder.owl#";
+        kb.plan(TestParts.UPRIGHT_CYLINDER, PlanningStore.SCHUNK);
+        assertFalse(kb.forPair("planning/modes.rq", TestParts.UPRIGHT_CYLINDER, PlanningStore.SCHUNK).isEmpty());
+        String upright = null;
+        for (BindingSet b : kb.select(SparqlFiles.appendValues(kb.files.read("planning/placements.rq"), "?object",
+                List.of("<" + TestParts.UPRIGHT_CYLINDER + ">")))) {
+            if (b.getValue("face") != null && b.getValue("face").stringValue().equals(cylNs + "Face2")) {
+                upright = b.getValue("placement").stringValue();
+                double end = 2 * Math.PI * (1 - 25 / Math.sqrt(25 * 25 + 20 * 20)) / (4 * Math.PI);
+                assertEquals(end, d(b, "stability"), 2e-4);
+                assertFalse(((Literal) b.getValue("current")).booleanValue(), "lying is more stable");
+            }
+        }
+        assertTrue(upright != null, "a placement on the bottom disc");
+        kb.update(SparqlFiles.restrictRows(kb.files.read("planning/choose-placement.ru"), "(?object ?placement)",
+                List.of("(<" + TestParts.UPRIGHT_CYLINDER + "> <" + upright + ">)")));
+        assertTrue(kb.forPair("planning/modes.rq", TestParts.UPRIGHT_CYLINDER, PlanningStore.SCHUNK).isEmpty(),
+                "choosing another placement drops the plan made for the old one");
+        kb.plan(TestParts.UPRIGHT_CYLINDER, PlanningStore.SCHUNK);
+        int fromTheSide = 0;
+        for (BindingSet g : kb.forPair("planning/grasps.rq", TestParts.UPRIGHT_CYLINDER, PlanningStore.SCHUNK)) {
+            assertEquals(upright, g.getValue("placement").stringValue());
+            // standing as drawn (the placement only lifts it): the object's z is the table's
+            if (g.getValue("capability").stringValue().contains("PlanarParallelOnCylinder") && Math.abs(d(g, "approachZ")) < 1e-9) {
+                fromTheSide++;
+            }
+        }
+        assertTrue(fromTheSide > 0, "the flat pads hold the upright cylinder from the side");
     }
 
     private static BindingSet mode(String object, String faces) {
