@@ -130,3 +130,31 @@ export async function gripperStats(page: Page, near = 8): Promise<{ finger: numb
     return { finger, orange, magenta, fingerNearOrange, cells };
   }, near);
 }
+
+/**
+ * The box around what the view draws (pixels that are not background; the axis gizmo left out),
+ * in canvas pixels: its width over its height is the drawn silhouette's aspect ratio.
+ */
+export async function drawnBox(page: Page): Promise<{ width: number; height: number; aspect: number }> {
+  return page.evaluate(() => {
+    const c = document.querySelector('app-part-viewer canvas') as HTMLCanvasElement;
+    const t = document.createElement('canvas');
+    t.width = c.width;
+    t.height = c.height;
+    const ctx = t.getContext('2d')!;
+    ctx.drawImage(c, 0, 0);
+    const d = ctx.getImageData(0, 0, t.width, t.height).data;
+    const gizmo = Math.ceil(112 * (c.width / c.clientWidth));
+    let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+    for (let y = 0; y < t.height; y++) {
+      for (let x = 0; x < t.width; x++) {
+        if (x < gizmo && y >= t.height - gizmo) continue;
+        const i = (y * t.width + x) * 4;
+        if (Math.abs(d[i] - 244) + Math.abs(d[i + 1] - 246) + Math.abs(d[i + 2] - 249) < 24) continue;
+        x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+      }
+    }
+    const width = x1 >= x0 ? x1 - x0 + 1 : 0, height = y1 >= y0 ? y1 - y0 + 1 : 0;
+    return { width, height, aspect: height ? width / height : 0 };
+  });
+}

@@ -42,9 +42,14 @@ export async function setNoGrasp(faces: string[], flagged: string[]): Promise<vo
   await update(sparql('annotation/no-grasp.ru').replace(/VALUES \(\?face \?noGrasp\) \{\s*\}/g, `VALUES (?face ?noGrasp) { ${rows} }`));
 }
 
-/** Runs the annotation sequence on one part, as the Annotator does. */
-export async function annotate(iri: string): Promise<void> {
+/**
+ * Runs the annotation sequence on one part, as the Annotator does; `restingPlacements`: its last
+ * step too (30-resting-placements.ru), so that the part rests on its most stable face rather than
+ * standing as drawn.
+ */
+export async function annotate(iri: string, { restingPlacements = false } = {}): Promise<void> {
   const files = ['00-remove-stale-conditions.ru', '10-planar-faces.ru', '20-cylindrical-faces.ru'];
+  if (restingPlacements) files.push('30-resting-placements.ru');
   for (const f of files) {
     const text = sparql('annotation/' + f).replace(/^([ \t]*)#@restrict \?object[ \t]*$/gm, `$1VALUES ?object { <${iri}> }`);
     await post('/statements?infer=false', text, 'application/sparql-update');

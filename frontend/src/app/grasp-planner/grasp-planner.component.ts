@@ -1,21 +1,24 @@
-import { ChangeDetectionStrategy, Component, DestroyRef, computed, effect, inject, input, signal, untracked } from '@angular/core';
+import { ChangeDetectionStrategy, Component, DestroyRef, computed, effect, inject, input, signal, untracked, viewChild } from '@angular/core';
 import { NgTemplateOutlet } from '@angular/common';
 import { Router, RouterLink } from '@angular/router';
-import { Mesh, Object3D } from 'three';
+import { Group, Mesh, Object3D } from 'three';
 import { BrepObject } from '../brep/brep-owl-loader';
 import { BrepService } from '../brep/brep.service';
 import { FaceHighlight, LegendEntry, PartViewerComponent } from '../part-viewer/part-viewer.component';
+import { Material, PartMaterial, densityText, materialOption } from '../parts/materials';
+import { MaterialsService } from '../parts/materials.service';
 import { PartSummary, PartsService } from '../parts/parts.service';
-import { faceLabel, faceName, humanize, paramText } from '../shared/conditions';
+import { faceLabel, faceName, formatNumber, humanize, paramText } from '../shared/conditions';
 import { StoreErrorComponent } from '../shared/store-error.component';
 import { localName } from '../sparql/sparql-text';
 import { GraspPlannerService, GripperLinks, GripperSummary } from './grasp-planner.service';
 import { GraspPoseComponent } from './grasp-pose.component';
-import { GHOST_COLOR, GraspScene, TABLE_COLOR, tableUnder } from './grasp-scene';
+import { GHOST_COLOR, GraspScene, TABLE_COLOR, putTableUnder, restOn, tableUnder } from './grasp-scene';
+import { RestingPlacement, currentPlacement, placementOption, restingText } from './placements';
 import { Capability, GraspMode, GripperInfo, rangeText, statusLine } from './planning';
 import { linkName, mainCause } from './pose-words';
 import {
-  GraspPose, GripperJoints, PlannedMode, SavedGrasp, ScoreTerm, orderByPlan, planIsCurrent, preGraspPlacements,
+  GraspPose, GripperJoints, PlannedMode, SavedGrasp, ScoreTerm, orderByPlan, planIsCurrent, plannedFor, preGraspPlacements,
 } from './poses';
 
 export const MATCH_COLOR = '#f97316';
@@ -65,7 +68,9 @@ export class GraspPlannerComponent {
   private readonly planner = inject(GraspPlannerService);
   private readonly brep = inject(BrepService);
   private readonly partsService = inject(PartsService);
+  private readonly materialsService = inject(MaterialsService);
   private readonly router = inject(Router);
+  private readonly viewer = viewChild(PartViewerComponent);
 
   protected readonly grippers = signal<GripperSummary[]>([]);
   protected readonly grippersError = signal<unknown>(null);
@@ -93,7 +98,33 @@ export class GraspPlannerComponent {
   protected readonly busy = signal<'saving' | 'clearing' | null>(null);
   protected readonly saveError = signal<unknown>(null);
   protected readonly partName = computed(() => this.summary()?.label ?? (this.notFound() ? 'Part not found' : '…'));
-  /** the table the part stands on (its lowest point), drawn under it with the gripper */
+  /** how the part can rest on the table, most stable first (placements.rq; empty: none stored, it is drawn as drawn) */
+  protected readonly placements = signal<RestingPlacement[]>([]);
+  /** the placement the planner plans for and the view draws (the same IRI read again is the same placement) */
+  protected readonly placement = computed(() => currentPlacement(this.placements()), { equal: (a, b) => a?.iri === b?.iri });
+  protected readonly materials = signal<Material[]>([]);
+  protected readonly material = signal<PartMaterial | null>(null);
+  protected readonly materialShown = computed(() => this.materials().find((m) => m.iri === this.material()?.material));
+  /** a change of the part's facts under way (the store's update, then reading it back) */
+  protected readonly changing = signal<'placement' | 'material' | null>(null);
+  protected readonly factsError = signal<unknown>(null);
+  /** no new choice while one is stored or the part is planned */
+  protected readonly factsLocked = computed(() => !!this.changing() || this.planning() || !!this.planStep());
+  /**
+   * The part's frame as it rests on the table: the part, and the gripper at its pose and its ghost
+   * (poses are in the object's frame), in one group whose matrix is the placement's. One group per
+   * part, so a placement change moves the same objects (the view keeps its camera; the planner
+   * fits it once).
+   */
+  protected readonly resting = computed<Group | null>(() => {
+    const part = this.part();
+    if (!part) return null;
+    const frame = new Group();
+    frame.name = 'the part as it rests on the table';
+    frame.add(part);
+    return frame;
+  });
+  /** the table the part rests on (the placement's z = 0; without one, under its lowest point), drawn with the gripper */
   protected readonly table = computed<Mesh | null>(() => {
     const part = this.part();
     return part ? tableUnder(part) : null;
@@ -163,26 +194,33 @@ export class GraspPlannerComponent {
   private readonly contactLinks = computed(() => new Set(this.capOf(this.selected())?.fingers.keys() ?? []));
 
   /**
-   * The part on its table, and at a pose the gripper's links where poses.rq places them with
-   * their pre-grasp ghost. (Placing the links is part of deriving what the view shows: the same
-   * objects move, so the view keeps the operator's camera.)
+   * The part resting on its table, and at a pose the gripper's links where poses.rq places them
+   * with their pre-grasp ghost, in the part's frame. (Placing the part and the links is part of
+   * deriving what the view shows: the same objects move, so the view keeps the operator's camera.)
    */
   protected readonly objects = computed<Object3D[]>(() => {
-    const part = this.part(), table = this.table(), scene = this.scene(), pose = this.currentPose();
-    if (!part) return [];
+    const part = this.part(), frame = this.resting(), table = this.table(), scene = this.scene(), pose = this.currentPose();
+    if (!part || !frame) return [];
+    const matrix = this.placement()?.transformation ?? null;
+    restOn(frame, matrix);
     // the table comes with the gripper: its see-through material is one more shader to compile, which
     // the part's first frame need not wait for, and the view reframes once, not twice
-    if (!table || !scene || !pose) return [part];
-    const out: Object3D[] = [part, table];
-    const ghost = this.showApproach() ? preGraspPlacements(pose, this.joints(), this.links()?.own ?? new Map()) : null;
-    scene.place(pose.placements, ghost);
-    if (!this.poseShown) {
-      this.poseShown = true;
-      performance.mark('planner-pose-shown'); // the GUI benchmark reads it
+    const placed: Object3D[] = [];
+    if (table && scene && pose) {
+      const ghost = this.showApproach() ? preGraspPlacements(pose, this.joints(), this.links()?.own ?? new Map()) : null;
+      scene.place(pose.placements, ghost);
+      if (!this.poseShown) {
+        this.poseShown = true;
+        performance.mark('planner-pose-shown'); // the GUI benchmark reads it
+      }
+      placed.push(scene.gripper);
+      if (ghost) placed.push(scene.ghost);
     }
-    out.push(scene.gripper);
-    if (ghost) out.push(scene.ghost);
-    return out;
+    for (const child of [...frame.children]) if (child !== part && !placed.includes(child)) frame.remove(child);
+    for (const o of placed) if (o.parent !== frame) frame.add(o);
+    if (!placed.length || !table) return [frame];
+    putTableUnder(table, part, matrix);
+    return [frame, table];
   });
   protected readonly highlights = computed<FaceHighlight[]>(() => {
     const m = this.selected();
@@ -230,6 +268,15 @@ export class GraspPlannerComponent {
   protected readonly paramText = paramText;
   protected readonly humanize = humanize;
   protected readonly mainCause = mainCause;
+  protected readonly placementOption = placementOption;
+  protected readonly materialOption = materialOption;
+  protected readonly densityText = densityText;
+  protected readonly formatNumber = formatNumber;
+  /** "resting on Face 3": for which placement the selected match's poses were planned (the grasp card says it) */
+  protected readonly plannedResting = computed(() => {
+    const plan = this.selectedPlan();
+    return plan ? restingText(plan.placement, this.placements()) : null;
+  });
 
   /** resolves once the part is drawn: planning (seconds of store CPU) waits for it, so the first frame stays fast */
   private partDrawn: Promise<void> = Promise.resolve();
@@ -251,7 +298,11 @@ export class GraspPlannerComponent {
       const plan = this.selectedPlan();
       untracked(() => void this.loadPoses(plan));
     });
-    inject(DestroyRef).onDestroy(() => this.table()?.geometry.dispose());
+    inject(DestroyRef).onDestroy(() => {
+      const table = this.table();
+      table?.geometry.dispose();
+      (table?.material as { dispose(): void } | undefined)?.dispose();
+    });
   }
 
   private async loadGrippers(): Promise<void> {
@@ -267,8 +318,14 @@ export class GraspPlannerComponent {
     this.summary.set(null);
     this.notFound.set(false);
     this.partError.set(null);
+    this.placements.set([]);
+    this.material.set(null);
+    this.factsError.set(null);
     const shape = this.brep.load(partIri);
     shape.catch(() => undefined);
+    // (a few rows: asked beside the shape, so the part's first frame already shows it resting on its face)
+    const placements = this.planner.placements(partIri);
+    placements.catch(() => undefined);
     let drawn!: () => void;
     this.partDrawn = new Promise<void>((resolve) => (drawn = resolve));
     let shown = false;
@@ -281,10 +338,20 @@ export class GraspPlannerComponent {
       }
       this.summary.set(s);
       const part = await shape;
+      let resting: RestingPlacement[] = [];
+      try {
+        resting = await placements;
+      } catch (e) {
+        // drawn as drawn, and said why
+        this.factsError.set(e);
+      }
+      if (partIri !== this.id()) return;
       part.label = s.label;
+      this.placements.set(resting);
       this.part.set(part);
       shown = true;
       void afterTwoFrames().then(drawn);
+      void this.partDrawn.then(() => this.loadMaterial(partIri));
     } catch (e) {
       if (partIri === this.id()) this.partError.set(e);
     } finally {
@@ -371,8 +438,14 @@ export class GraspPlannerComponent {
       this.planStep.set('Loading the planned grasp poses');
       let { plan: stored, saved, fresh } = await (asked ?? this.readPlan(partIri, gripperIri).then(([plan, s]) => ({ plan, saved: s, fresh: false })));
       if (token !== this.token) return;
-      if (force || (!fresh && !planIsCurrent(modes, stored))) {
-        if (stored.size && !force) this.planNotice.set('The stored poses were planned before the part\'s conditions or noGrasp faces changed; they were planned again.');
+      const placement = this.placement();
+      const otherPlacement = !fresh && stored.size > 0 && !plannedFor(stored, placement?.iri);
+      if (force || otherPlacement || (!fresh && !planIsCurrent(modes, stored))) {
+        if (otherPlacement && !force) {
+          this.planNotice.set(`The stored poses were planned for the part resting another way; they were planned again for it ${restingText(placement?.iri, this.placements())}.`);
+        } else if (stored.size && !force) {
+          this.planNotice.set('The stored poses were planned before the part\'s conditions or noGrasp faces changed; they were planned again.');
+        }
         await this.partDrawn;
         if (token !== this.token) return;
         await this.runPlan(partIri, gripperIri, token);
@@ -418,6 +491,99 @@ export class GraspPlannerComponent {
     this.planNotice.set(null);
     try {
       await this.loadPlan(this.id(), gripperIri, token, modes, true);
+    } finally {
+      if (token === this.token) this.planStep.set(null);
+    }
+  }
+
+  /** parts/materials.rq and the part's material (the choice needs both; not needed for the first frame). */
+  private async loadMaterial(partIri: string): Promise<void> {
+    try {
+      const [materials, material] = await Promise.all([this.materialsService.materials(), this.materialsService.material(partIri)]);
+      if (partIri !== this.id()) return;
+      this.materials.set(materials);
+      this.material.set(material);
+    } catch (e) {
+      if (partIri === this.id()) this.factsError.set(e);
+    }
+  }
+
+  /**
+   * "Rests on": planning/choose-placement.ru, which drops the part's plans (made for the old
+   * placement); the part is drawn on its new face and planned again with the gripper shown.
+   */
+  protected async choosePlacement(placementIri: string): Promise<void> {
+    const partIri = this.id();
+    if (!placementIri || placementIri === this.placement()?.iri || this.factsLocked()) return;
+    if (!(await this.changeFact('placement', async () => {
+      await this.planner.choosePlacement(partIri, placementIri);
+      const placements = await this.planner.placements(partIri);
+      if (partIri !== this.id()) return;
+      this.forgetPlan();
+      this.placements.set(placements);
+      // the part turns onto another face: frame it where it now lies (the view itself reframes only new objects)
+      untracked(() => this.objects());
+      this.viewer()?.fit();
+    }))) return;
+    await this.planAgain(`Planned again for the part ${restingText(this.placement()?.iri, this.placements())}.`);
+  }
+
+  /**
+   * "Material": parts/set-material.ru; a real change drops the part's plans (a heavier part may
+   * slip from a grip that held it), so it is planned again with the gripper shown: the store then
+   * says which grips cannot carry its weight.
+   */
+  protected async chooseMaterial(materialIri: string): Promise<void> {
+    const partIri = this.id(), before = this.material();
+    if (!materialIri || !before || materialIri === before.material || this.factsLocked()) return;
+    if (!(await this.changeFact('material', async () => {
+      await this.materialsService.setMaterial(partIri, materialIri);
+      const after = await this.materialsService.material(partIri);
+      if (partIri !== this.id()) return;
+      this.forgetPlan();
+      this.material.set(after);
+    }))) return;
+    const label = this.materials().find((m) => m.iri === materialIri)?.label ?? localName(materialIri);
+    await this.planAgain(`Planned again for the part made of ${label}.`);
+  }
+
+  /** Runs a change of the part's facts (one at a time); false when it failed (the error shows) or the part changed. */
+  private async changeFact(what: 'placement' | 'material', change: () => Promise<void>): Promise<boolean> {
+    const partIri = this.id();
+    this.changing.set(what);
+    this.factsError.set(null);
+    try {
+      await change();
+      return partIri === this.id();
+    } catch (e) {
+      if (partIri === this.id()) this.factsError.set(e);
+      return false;
+    } finally {
+      this.changing.set(null);
+    }
+  }
+
+  /** The store dropped the part's plans: nothing planned is shown until it is planned again. */
+  private forgetPlan(): void {
+    this.planned.set(null);
+    this.modePoses.set(null);
+    this.poseCache.clear();
+    this.planNotice.set(null);
+  }
+
+  /** plan.ru for the part with the gripper shown (other grippers plan when chosen: their plans are gone too). */
+  private async planAgain(notice: string): Promise<void> {
+    const gripperIri = this.gripper(), modes = this.modes();
+    if (!gripperIri) return;
+    if (!modes) {
+      // still matching: start over, the stored plan it reads is gone, so it plans
+      await this.loadGripper(this.id(), gripperIri);
+      return;
+    }
+    const token = this.token;
+    try {
+      await this.loadPlan(this.id(), gripperIri, token, modes, true);
+      if (token === this.token && !this.posePlanError()) this.planNotice.set(notice);
     } finally {
       if (token === this.token) this.planStep.set(null);
     }

@@ -8,6 +8,7 @@ import { Binding, appendValues, fillValues, iri, num, replaceSlot, restrictRows,
 import {
   GraspMode, GripperInfo, MatchDraft, attachConditions, collectScores, groupMatches, parseGripper, rankModes, scoreRequests,
 } from './planning';
+import { RestingPlacement, parsePlacements } from './placements';
 import { linkName } from './pose-words';
 import {
   GraspPose, GripperJoints, IDENTITY, Mat4, PlannedMode, SavedGrasp, ScoreTerm, groupPoses, groupScoreTerms, matrixOf, parseFingerJoints,
@@ -103,6 +104,19 @@ export class GraspPlannerService {
     const r = await this.kb.query(appendValues(await this.files.get('planning/modes.rq'), '(?object ?gripper)', [pair(partIri, gripperIri)]),
       'Loading the planned grasp modes');
     return parsePlannedModes(r.results.bindings);
+  }
+
+  /** planning/placements.rq: how the part can rest on the table, most stable first (none: it is drawn and planned as drawn). */
+  async placements(partIri: string): Promise<RestingPlacement[]> {
+    const r = await this.kb.query(appendValues(await this.files.get('planning/placements.rq'), '?object', [iri(partIri)]),
+      'Loading the resting placements');
+    return parsePlacements(r.results.bindings);
+  }
+
+  /** planning/choose-placement.ru: the part rests so; a real change drops its planned grasps (plan again). */
+  async choosePlacement(partIri: string, placementIri: string): Promise<void> {
+    await this.kb.update(restrictRows(await this.files.get('planning/choose-placement.ru'), '(?object ?placement)',
+      [row(iri(partIri), iri(placementIri))]), 'Choosing how the part rests');
   }
 
   /** planning/plan.ru for the pair: samples, collision-checks, scores and stores the poses (replaces an earlier plan). */

@@ -27,6 +27,8 @@ export class GraspPoseComponent {
   readonly busy = input<'saving' | 'clearing' | null>(null);
   readonly showApproach = input(true);
   readonly planning = input(false);
+  /** for which placement the poses were planned: "resting on Face 3" (null: not planned yet) */
+  readonly resting = input<string | null>(null);
   readonly step = output<number>();
   readonly save = output<void>();
   readonly clear = output<void>();

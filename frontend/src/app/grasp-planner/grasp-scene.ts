@@ -1,11 +1,14 @@
 // What the Grasp Planner adds to the part in the 3D view: the gripper's links at a grasp pose,
 // a see-through copy of them at the pre-grasp pose (the approach), and the table the part
-// stands on (its lowest point, +z up: where the planner put it). Object frame, millimetres.
+// rests on. Poses are in the object's frame; the part and all placed in its frame go into one
+// group whose matrix is the resting placement's (object frame → table frame: table plane z = 0,
+// +z up, where the planner puts the table), identity when the part has none (as drawn: the table
+// under its lowest point). Millimetres.
 import {
   BufferGeometry, DoubleSide, Group, LineBasicMaterial, LineSegments, Matrix4, Mesh, MeshBasicMaterial, Object3D, PlaneGeometry,
 } from 'three';
 import { BrepObject } from '../brep/brep-owl-loader';
-import { Mat4 } from './poses';
+import { IDENTITY, Mat4 } from './poses';
 
 export const GHOST_COLOR = '#5b7fc7';
 export const TABLE_COLOR = '#dfe4ea';
@@ -63,21 +66,38 @@ export class GraspScene {
 }
 
 /**
- * The table under a part: a square in the plane of the part's lowest point (a hair below it, so
- * the part's bottom face wins the depth test), around the part with room for the fingers.
+ * Puts the part's frame (a group holding the part, and the gripper at its pose) where the part
+ * rests: the placement's matrix, or as drawn (identity) when it has none.
  */
-export function tableUnder(part: BrepObject): Mesh {
-  const geometry: BufferGeometry = part.mesh.geometry;
-  if (!geometry.boundingBox) geometry.computeBoundingBox();
-  const box = geometry.boundingBox!;
-  const half = Math.max(box.max.x - box.min.x, box.max.y - box.min.y) * 0.8 + 30;
-  const table = new Mesh(new PlaneGeometry(2 * half, 2 * half),
+export function restOn(frame: Object3D, placement: Mat4 | null): void {
+  place(frame, placement ?? IDENTITY);
+}
+
+/**
+ * The table under a part: a square in the table's plane (a hair below it, so the part's bottom
+ * face wins the depth test), around the part with room for the fingers. With a placement that
+ * plane is the table frame's z = 0; without one, the plane of the part's lowest point.
+ */
+export function tableUnder(part: BrepObject, placement: Mat4 | null = null): Mesh {
+  const table = new Mesh(new PlaneGeometry(1, 1),
     // see-through a little: a link that goes below the table (the planner's "hits the table") shows under it
     new MeshBasicMaterial({ color: TABLE_COLOR, side: DoubleSide, transparent: true, opacity: 0.75, depthWrite: false,
       polygonOffset: true, polygonOffsetFactor: 4, polygonOffsetUnits: 4 }));
   table.name = 'table';
-  table.position.set((box.min.x + box.max.x) / 2, (box.min.y + box.max.y) / 2, box.min.z - 0.2);
   table.raycast = () => undefined;
-  table.updateMatrix();
+  putTableUnder(table, part, placement);
   return table;
+}
+
+/** Moves (and sizes) a table from `tableUnder` under the part resting in `placement` (null: as drawn). */
+export function putTableUnder(table: Mesh, part: BrepObject, placement: Mat4 | null): void {
+  const geometry: BufferGeometry = part.mesh.geometry;
+  if (!geometry.boundingBox) geometry.computeBoundingBox();
+  const box = geometry.boundingBox!.clone();
+  // (the box of the turned box: a little larger than the part's when the turn is not by right angles, which only widens the table)
+  if (placement) box.applyMatrix4(toMatrix4(placement));
+  const half = Math.max(box.max.x - box.min.x, box.max.y - box.min.y) * 0.8 + 30;
+  table.scale.set(2 * half, 2 * half, 1);
+  table.position.set((box.min.x + box.max.x) / 2, (box.min.y + box.max.y) / 2, (placement ? 0 : box.min.z) - 0.2);
+  table.updateMatrix();
 }

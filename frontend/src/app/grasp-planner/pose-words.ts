@@ -44,6 +44,9 @@ function causeText(text: string): string {
     .replace(/(\d+\.\d{3,})( mm)/g, (_m, n: string, unit: string) => formatNumber(Number(n)) + unit);
 }
 
+/** "the part weighs 4.02 kg; two pads at 80 N and μ 0.3 hold 2.44 kg here with the safety factor 2" */
+const WEIGHT_REASON = /^the part weighs /;
+
 /**
  * Why a mode is not executable (the store's `grasp:reason`): a summary and one line per cause.
  * "no collision-free pose among 288 candidates; X_FingerLeft hits the table at the pre-grasp
@@ -52,6 +55,9 @@ function causeText(text: string): string {
  * opening: 144 poses, e.g. approaching sideways along −y".
  */
 export function notExecutableText(reason: string): { summary: string; causes: string[] } {
+  // the grip touches without collision but cannot carry the part (the planner's GripHold): its
+  // sentence names the weight and what the grip holds, in one piece: shown as the store says it
+  if (WEIGHT_REASON.test(reason)) return { summary: 'The grip cannot hold the part\'s weight:', causes: [reason] };
   const parts = reason.split('; ').filter((p) => p.trim());
   const head = /^no collision-free pose among (\d+) candidates$/.exec(parts[0] ?? '');
   const causes = (head ? parts.slice(1) : parts).map((p) => causeText(p.replace(/ \((\d+) poses?(?:, e\.g\. (.*))?\)$/,
@@ -85,6 +91,11 @@ export function termText(name: string, value: number): { label: string; value: s
       return { label: 'Approach angle (0° = from above)', value: `${formatNumber((value * 180) / Math.PI, 0)}°` };
     case 'jawOpeningMargin':
       return { label: 'Jaw to its nearer limit', value: `${formatNumber(value, 1)} mm` };
+    case 'graspDepth':
+      return { label: 'How far the pads reach along the approach', value: `${formatNumber(value, 1)} mm` };
+    case 'gravityMargin':
+      // 1 − safety factor × load: 0 % just holds with the safety factor, below 0 it slips
+      return { label: 'Grip margin over the weight', value: `${formatNumber(value * 100, 0).replace('-', '−')} %` };
     default:
       return { label: humanize(name), value: formatNumber(value) };
   }

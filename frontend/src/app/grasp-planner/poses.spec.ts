@@ -3,7 +3,7 @@ import { Binding } from '../sparql/sparql-text';
 import { GraspMode } from './planning';
 import {
   IDENTITY, Mat4, groupPoses, groupScoreTerms, matrixOf, multiply, orderByPlan, parentAxisInObject, parseFingerJoints,
-  parsePlannedModes, parseSavedGrasp, planIsCurrent, preGraspPlacements, rotate, translated,
+  parsePlannedModes, parseSavedGrasp, planIsCurrent, plannedFor, preGraspPlacements, rotate, translated,
 } from './poses';
 import { approachWords, linkName, mainCause, notExecutableText, poseReasonText, termText, vectorText } from './pose-words';
 
@@ -126,6 +126,22 @@ describe('the store\'s planning rows', () => {
     expect(planIsCurrent([], new Map())).toBe(false);
   });
 
+  it('reads for which placement each mode was planned; a plan for another one (or as drawn) is not current', () => {
+    const pl = (m: string, condition: string, placement?: string): Binding => ({
+      ...planned(m, 1, 'urn:c', condition, true, true), ...(placement ? { placement: uri(placement) } : {}),
+    });
+    const plan = parsePlannedModes([pl('urn:m1', 'urn:x', 'urn:p1'), pl('urn:m2', 'urn:y', 'urn:p1')]);
+    expect(plan.get('urn:c urn:x')?.placement).toBe('urn:p1');
+    expect(plannedFor(plan, 'urn:p1')).toBe(true);
+    expect(plannedFor(plan, 'urn:p3')).toBe(false);
+    expect(plannedFor(plan, undefined)).toBe(false);
+    // planned as drawn (no grasp:forPlacement), and the part has no placements either
+    const asDrawn = parsePlannedModes([pl('urn:m1', 'urn:x')]);
+    expect(asDrawn.get('urn:c urn:x')?.placement).toBeUndefined();
+    expect(plannedFor(asDrawn, undefined)).toBe(true);
+    expect(plannedFor(asDrawn, 'urn:p1')).toBe(false);
+  });
+
   it('reads score terms and the saved grasp', () => {
     const terms = groupScoreTerms([
       { mode: uri('urn:m'), pose: uri('urn:p'), term: lit('approachAngle'), value: lit(0) },
@@ -166,6 +182,10 @@ describe('plain words', () => {
     expect(notExecutableText('the contacts miss the face')).toEqual({ summary: 'No pose of this match can be sampled:', causes: ['the contacts miss the face'] });
     expect(notExecutableText('the faces are 123.456 mm apart, beyond what the fingers\' joints reach').causes)
       .toEqual(['the faces are 123.46 mm apart, beyond what the fingers\' joints reach']);
+    // a grip that cannot carry the part: the store's sentence as it is, in the list and on the card
+    const heavy = 'the part weighs 4.02 kg; two pads at 80 N and μ 0.3 hold 2.44 kg here with the safety factor 2';
+    expect(notExecutableText(heavy)).toEqual({ summary: 'The grip cannot hold the part\'s weight:', causes: [heavy] });
+    expect(mainCause(heavy)).toBe(heavy);
     expect(poseReasonText('SchunkWSG50-110Gearbox_FingerRight hits the table at the pre-grasp opening approaching along (0.000, -1.000, 0.000)'))
       .toBe('the right finger hits the table at the pre-grasp opening, approaching sideways along −y');
   });
@@ -178,6 +198,10 @@ describe('plain words', () => {
     expect(termText('padContactArea', 1257.13).value).toBe('1257 mm²');
     expect(termText('suctionCoverage', 0.5).value).toBe('50 %');
     expect(termText('jawOpeningMargin', 25.0000003).value).toBe('25 mm');
+    expect(termText('graspDepth', 17.25)).toEqual({ label: 'How far the pads reach along the approach', value: '17.3 mm' });
+    // 1 − safety factor × load: 0.375 → 37.5 % margin; a grip that slips has a negative one
+    expect(termText('gravityMargin', 0.375)).toEqual({ label: 'Grip margin over the weight', value: '38 %' });
+    expect(termText('gravityMargin', -0.64).value).toBe('−64 %');
     expect(termText('somethingNew', 1.234).label).toBe('Something new');
   });
 });

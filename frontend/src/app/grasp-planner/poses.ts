@@ -176,6 +176,8 @@ export interface PlannedMode {
   poseCount: number;
   /** why invalid or not executable (the store's words) */
   reasons: string[];
+  /** the resting placement it was planned for (grasp:forPlacement); undefined: planned as drawn */
+  placement?: string;
 }
 
 /** modes.rq rows (one per mode and reason) → by match key (capability, condition). */
@@ -191,6 +193,7 @@ export function parsePlannedModes(rows: Binding[]): Map<string, PlannedMode> {
         iri, key, rank: num(b, 'modeRank') ?? Number.MAX_SAFE_INTEGER, valid: bool(b, 'isValid') ?? false,
         executable: bool(b, 'isExecutable') ?? false, feasibilityScore: num(b, 'feasibilityScore'),
         bestPoseScore: num(b, 'bestPoseScore'), poseCount: num(b, 'poseCount') ?? 0, reasons: [],
+        placement: str(b, 'placement'),
       };
       out.set(key, m);
     }
@@ -208,6 +211,15 @@ export function parsePlannedModes(rows: Binding[]): Map<string, PlannedMode> {
 export function planIsCurrent(modes: readonly GraspMode[], planned: ReadonlyMap<string, PlannedMode>): boolean {
   if (modes.length === 0 || modes.length !== planned.size) return false;
   return modes.every((m) => planned.get(m.key)?.valid === m.valid);
+}
+
+/**
+ * Whether every stored mode was planned for the placement the part rests in now (undefined: as
+ * drawn). A plan made before the part had placements (annotated before annotation/30-…) is
+ * not: its poses stand the part on another face than the view draws it on.
+ */
+export function plannedFor(planned: ReadonlyMap<string, PlannedMode>, placement: string | undefined): boolean {
+  return [...planned.values()].every((m) => m.placement === placement);
 }
 
 /** The matches in the plan's rank order (executable first, then feasibility, then the best pose); unplanned ones last, in their order. */
