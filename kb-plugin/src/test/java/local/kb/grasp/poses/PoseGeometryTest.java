@@ -49,10 +49,12 @@ class PoseGeometryTest {
     @ValueSource(strings = {"CubeBlock", "CylinderBasic", "GraspDevObj", "BearingRing", "SlottedBlock", "FlangedShaft"})
     void everyCollisionFreeSuctionPoseIsFree(String part) {
         String object = PlanningStore.GRASP + part;
-        List<double[][]> partMesh = shape(object, false);
+        double[] toTable = toTable(object);
+        List<double[][]> partMesh = placed(toTable, shape(object, false), new double[3]);
         double table = minZ(partMesh);
         List<String> problems = new ArrayList<>();
-        for (Pose p : poses(object, PlanningStore.VACUUM).values()) {
+        for (Pose planned : poses(object, PlanningStore.VACUUM).values()) {
+            Pose p = planned.in(toTable);
             String hit = pathCollision(p, Map.of(), partMesh, table);
             for (Map.Entry<String, double[]> link : p.links().entrySet()) {
                 String atGrasp = collision(placed(link.getValue(), shape(link.getKey(), false), new double[3]), partMesh, table);
@@ -77,13 +79,45 @@ class PoseGeometryTest {
     }
 
     record Pose(String mode, String pose, double jaw, double pre, double[] approach, double distance, double[] gripper,
-            Map<String, double[]> links) {}
+            Map<String, double[]> links) {
+        /** The pose in another frame: {@code m} (row-major 4 × 4) maps the object's frame into it. */
+        Pose in(double[] m) {
+            Map<String, double[]> moved = new LinkedHashMap<>();
+            links.forEach((k, v) -> moved.put(k, multiply(m, v)));
+            return new Pose(mode, pose, jaw, pre, rotate(m, approach), distance, multiply(m, gripper), moved);
+        }
+    }
+
+    private static double[] multiply(double[] a, double[] b) {
+        double[] r = new double[16];
+        for (int i = 0; i < 4; i++) {
+            for (int j = 0; j < 4; j++) {
+                for (int k = 0; k < 4; k++) {
+                    r[i * 4 + j] += a[i * 4 + k] * b[k * 4 + j];
+                }
+            }
+        }
+        return r;
+    }
+
+    /** The object's current resting placement (planning/placements.rq): its map into the table's frame. */
+    private static double[] toTable(String object) {
+        for (BindingSet b : kb.select(local.kb.grasp.sparql.SparqlFiles.appendValues(kb.files.read("planning/placements.rq"),
+                "?object", List.of("<" + object + ">")))) {
+            if (((Literal) b.getValue("current")).booleanValue()) {
+                return matrix(b, "a");
+            }
+        }
+        return new double[] {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    }
 
     @ParameterizedTest
     @ValueSource(strings = {"CubeBlock", "CylinderBasic", "GraspDevObj", "BearingRing", "SlottedBlock", "FlangedShaft"})
     void everyCollisionFreePoseHoldsThePartWithoutCollision(String part) {
         String object = PlanningStore.GRASP + part;
-        List<double[][]> partMesh = shape(object, false);
+        // the collisions in the table's frame: the part rests in the placement it was planned for
+        double[] toTable = toTable(object);
+        List<double[][]> partMesh = placed(toTable, shape(object, false), new double[3]);
         double table = minZ(partMesh);
         Map<String, Pose> poses = poses(object, PlanningStore.SCHUNK);
         Map<String, String[]> modes = new HashMap<>(); // mode -> capability, condition, condition class
@@ -124,6 +158,20 @@ class PoseGeometryTest {
                 if (covered.size() == 2 && covered.get(0).equals(covered.get(1))) {
                     problems.add(where + ": both pads on " + covered.get(0));
                 }
+            } else if (mode[0].contains("PlanarParallelOnCylinder")) {
+                // flat pads on a shaft: each pad's plane parallel to the axis and r from it (tangent)
+                double radius = number(mode[1], "http://kb.local/rest/kb/cad.owl#radius");
+                double[][] axis = axis(faces.get(0));
+                for (String finger : fingers) {
+                    for (String padFace : padFaces.get(finger)) {
+                        double[][] t = placed(p.links().get(finger), shape(padFace, true), new double[3]).get(0);
+                        double[] n = normal(t);
+                        double distance = Math.abs(dot(n, sub(axis[0], t[0])));
+                        if (Math.abs(dot(n, axis[1])) > 1e-3 || Math.abs(distance - radius) > 0.05) {
+                            problems.add(where + ": the pad of " + finger + " is " + distance + " from the axis, radius " + radius);
+                        }
+                    }
+                }
             } else {
                 double radius = number(mode[1], "http://kb.local/rest/kb/cad.owl#radius");
                 double[][] axis = axis(faces.get(0));
@@ -135,14 +183,15 @@ class PoseGeometryTest {
                 }
             }
             // no collision at the grasp
-            for (Map.Entry<String, double[]> link : p.links().entrySet()) {
+            Pose onTable = p.in(toTable);
+            for (Map.Entry<String, double[]> link : onTable.links().entrySet()) {
                 String hit = collision(placed(link.getValue(), shape(link.getKey(), false), new double[3]), partMesh, table);
                 if (hit != null) {
                     problems.add(where + ": " + link.getKey().replaceAll(".*#", "") + " hits the " + hit + " at the grasp");
                 }
             }
             // closing from the pre-grasp opening, then the approach from the pre-grasp pose
-            String path = pathCollision(p, axes, partMesh, table);
+            String path = pathCollision(onTable, axes, partMesh, table);
             if (path != null) {
                 problems.add(where + ": " + path);
             }
@@ -153,39 +202,35 @@ class PoseGeometryTest {
     /**
      * By hand: the cube, the grasp-dev object, the ring (pins in its bore, the fingers' plates above
      * it) and the slotted block have faces the fingers reach from above or the side. The cylinder
-     * and the flanged shaft stand upright: their planar pairs have a face on the table, and the
-     * V-notch must run along the shaft, but the left finger's notch ends in a cap at 40 mm with a
-     * solid pin beyond it, right where an upright shaft continues (the flange is too short: the
-     * fingers reach into the table, or, slid up to clear it, touch too little of it): valid, not
-     * executable.
+     * (Ø40 × 50: its ends subtend 2 × 11 % of the sphere from its centre of mass) rests on its side,
+     * and the flat pads hold it across its axis; the flanged shaft's flange (r 30) is held by the
+     * flat pads too. So every demo part has a grasp for the robot. The V-notch on the lying
+     * cylinder is not executable: along its axis the fingers' plates reach 20 mm below it, into the
+     * table (standing, the left finger's notch ends in a cap at 40 mm with a solid pin beyond it, and
+     * a shaft longer than the notch meets the pin).
      */
     @org.junit.jupiter.api.Test
     void whichDemoPartsTheSchunkCanHold() {
         for (String part : PlanningStore.DEMO_PARTS) {
             List<BindingSet> grasps = kb.forPair("planning/grasps.rq", PlanningStore.GRASP + part, PlanningStore.SCHUNK);
-            boolean expected = !part.equals("CylinderBasic") && !part.equals("FlangedShaft");
-            assertEquals(expected, !grasps.isEmpty(), part + " has grasps");
+            assertFalse(grasps.isEmpty(), part + " has grasps");
         }
-        for (String part : List.of("CylinderBasic", "FlangedShaft")) {
-            for (BindingSet b : kb.forPair("planning/modes.rq", PlanningStore.GRASP + part, PlanningStore.SCHUNK)) {
-                if (!((Literal) b.getValue("isValid")).booleanValue()) {
-                    continue;
-                }
+        boolean pads = false;
+        for (BindingSet b : kb.forPair("planning/modes.rq", PlanningStore.GRASP + "CylinderBasic", PlanningStore.SCHUNK)) {
+            String capability = b.getValue("capability").stringValue();
+            boolean executable = ((Literal) b.getValue("isExecutable")).booleanValue();
+            if (capability.contains("PlanarParallelOnCylinder")) {
+                pads = executable;
+            }
+            if (capability.contains("VShapedNotch")) {
+                assertFalse(executable, "the V-notch on the 50 mm cylinder");
                 String reason = b.getValue("reason").stringValue();
-                // the long shafts (CylinderBasic's, FlangedShaft's Face4) meet the left finger's pin; the
-                // 10 mm flange is shorter than the fingers, which then reach into the table
-                boolean longShaft = b.getValue("capability").stringValue().contains("VShapedNotch")
-                        && !b.getValue("condition").stringValue().endsWith("Face2");
-                // planar pairs lying flat (top and bottom) are refused before sampling: a finger would go under the part
-                boolean flatPair = b.getValue("capability").stringValue().contains("PlanarParallel");
-                assertTrue(longShaft ? reason.contains("FingerLeft hits the part")
-                        : flatPair ? reason.contains("the faces lie flat") && reason.contains("into the table")
-                        // the flange: the left notch begins 20 mm above the finger tip (the pin below it), so
-                        // with the tips above the table it does not reach the 10 mm flange
-                        : reason.contains("hits the table") || reason.contains("the contacts miss the face"),
-                        part + " " + b.getValue("mode") + ": " + reason);
+                // lying (its default placement), the notch along the axis means fingers beside it, into the table
+                assertTrue(reason.contains("hits the table") || reason.contains("FingerLeft hits the part")
+                        || reason.contains("the contacts miss the face"), reason);
             }
         }
+        assertTrue(pads, "the flat pads hold the cylinder");
     }
 
     private static String pathCollision(Pose p, Map<String, double[]> axes, List<double[][]> part, double table) {
