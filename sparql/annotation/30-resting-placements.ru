@@ -5,8 +5,10 @@
 # stored, rank 1 first; the planner plans for the object's grasp:chosenPlacement, else rank 1.
 # Gripper links are no parts: they get none.
 #
-# IRIs: <object IRI>_RestingPlacement<rank>, its matrix + "_Transformation"; the same shape gives
-# the same placements, so a chosen placement keeps pointing at its face after annotating again.
+# IRIs: in the namespace of the object's shape (where its faces, conditions and grasp modes are, so
+# that deleting the part leaves nothing in that namespace), <namespace><object local name>
+# _RestingPlacement<rank>, its matrix + "_Transformation"; the same shape gives the same
+# placements, so a chosen placement keeps pointing at its face after annotating again.
 #
 # One object: insert `VALUES ?object { <iri> }` at every `#@restrict ?object` line.
 # Unchanged, every part is annotated. Idempotent.
@@ -48,7 +50,9 @@ WHERE {
     BIND (kbf:restingPlacements(?object) AS ?list)
     VALUES ?rank { 1 2 3 4 5 6 7 8 9 10 11 12 }
     FILTER (?rank <= kbf:placementValue(?list, "count"))
-    BIND (IRI(CONCAT(STR(?object), "_RestingPlacement", STR(?rank))) AS ?placement)
+    BIND (IF(CONTAINS(STR(?compound), "#"), CONCAT(STRBEFORE(STR(?compound), "#"), "#"), REPLACE(STR(?compound), "[^/]*$", "")) AS ?namespace)
+    BIND (IF(CONTAINS(STR(?object), "#"), STRAFTER(STR(?object), "#"), REPLACE(STR(?object), "^.*/", "")) AS ?objectName)
+    BIND (IRI(CONCAT(?namespace, ?objectName, "_RestingPlacement", STR(?rank))) AS ?placement)
     BIND (IRI(CONCAT(STR(?placement), "_Transformation")) AS ?matrix)
     BIND (kbf:placementValue(?list, "stability", ?rank) AS ?stability)
     BIND (kbf:placementValue(?list, "tippingAngle", ?rank) AS ?tipping)
@@ -77,7 +81,9 @@ WHERE {
     BIND (kbf:restingPlacements(?object) AS ?list)
     VALUES ?rank { 1 2 3 4 5 6 7 8 9 10 11 12 }
     FILTER (?rank <= kbf:placementValue(?list, "count"))
-    BIND (IRI(CONCAT(STR(?object), "_RestingPlacement", STR(?rank))) AS ?placement)
+    BIND (IF(CONTAINS(STR(?compound), "#"), CONCAT(STRBEFORE(STR(?compound), "#"), "#"), REPLACE(STR(?compound), "[^/]*$", "")) AS ?namespace)
+    BIND (IF(CONTAINS(STR(?object), "#"), STRAFTER(STR(?object), "#"), REPLACE(STR(?object), "^.*/", "")) AS ?objectName)
+    BIND (IRI(CONCAT(?namespace, ?objectName, "_RestingPlacement", STR(?rank))) AS ?placement)
     BIND (kbf:placementValue(?list, "supportFaceCount", ?rank) AS ?faceCount)
     VALUES ?d1 { 0 1 2 3 4 5 6 7 8 9 }
     FILTER (?d1 * 10 < ?faceCount)
