@@ -4,7 +4,7 @@
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { gripperStats } from './pixels';
-import { SCHUNK, addBox, annotate, boxFaces, deletePart, planned, setNoGrasp } from './store';
+import { SCHUNK, addBox, addDemoCopy, annotate, boxFaces, deletePart, planned, setNoGrasp } from './store';
 import { rendered } from './view';
 
 const base = () => process.env['E2E_BASE_URL']!;
@@ -104,27 +104,39 @@ test('grasp poses: the gripper on the part at its pose, the next pose, save, rel
 });
 
 test('a valid match that is not executable says why in words, with the colliding link drawn', async ({ page }) => {
+  // a 50 mm cube standing as drawn: its z pair is refused before any pose is sampled, saying what would help
   const cube = await addBox('E2EPoseBlocked', 'E2E blocked cube', [50, 50, 50]);
   await annotate(cube.iri);
   await page.goto(planner(cube.iri, '&view=score'));
   await expect(page.getByTestId('plan-status')).toContainText('2 of 3 valid matches executable', { timeout: 90_000 });
   // ranked after the executable ones
   await expect(page.getByTestId('match').nth(2)).toContainText('Part: Face 1 + Face 2 ·');
-  const zPair = match(page, 'Face 1 + Face 2');
-  await expect(zPair.getByTestId('not-executable-line')).toHaveText(/^✗ not executable: the (left|right) finger hits the table at the pre-grasp opening$/);
-  await zPair.click();
+  await expect(match(page, 'Face 1 + Face 2').getByTestId('not-executable-line')).toHaveText('✗ not executable: the faces lie flat on '
+    + 'top of each other: one finger would have to go under the part, into the table (rest the part on another face to grip these)');
+  await deletePart(cube.iri);
+
+  // the V-notch on an upright Ø40 × 50 mm cylinder (a copy of the demo part, standing as drawn): the
+  // left finger's notch ends in a cap above its solid pin, and coming down over the cylinder the pin
+  // is where the cylinder is (the pre-grasp opening keeps it 10 mm off): every pose collides at the grasp
+  const cylinder = await addDemoCopy('cylinder-basic', 'CylinderBasic', 'E2EPoseNotch', 'E2E notched cylinder');
+  await annotate(cylinder.iri);
+  await page.goto(planner(cylinder.iri, '&view=score'));
+  await expect(page.getByTestId('plan-status')).toContainText('1 of 3 valid matches executable', { timeout: 90_000 });
+  const notch = page.getByTestId('match').filter({ hasText: 'V-shaped notch' });
+  await expect(notch.getByTestId('not-executable-line')).toHaveText('✗ not executable: the left finger hits the part at the grasp');
+  await notch.click();
   const card = page.getByTestId('grasp');
   const why = card.getByTestId('not-executable');
   await expect(why).toContainText(/✗ Not executable\. None of the \d+ candidate poses is free of collisions:/);
-  await expect(why.locator('.cause').first()).toHaveText(/^the (left|right) finger hits the table at the pre-grasp opening: \d+ poses, e\.g\. approaching sideways along [−+][xy]$/);
+  await expect(why.locator('.cause').first()).toHaveText(/^the left finger hits the part at the grasp: \d+ poses, e\.g\. approaching from above$/);
   await expect(card.getByTestId('pose-reason')).toContainText(/finger in magenta\)\.$/);
   await expect(card.getByTestId('save-grasp')).toBeDisabled();
-  await expect(page.locator('app-part-viewer .legend')).toContainText(/colliding link \((left|right) finger\)/);
+  await expect(page.locator('app-part-viewer .legend')).toContainText('colliding link (left finger)');
   await settled(page);
   expect((await gripperStats(page)).magenta).toBeGreaterThan(50);
   await page.screenshot({ path: `${shots}/21-planner-not-executable.png` });
   await expectAccessible(page, 'the Grasp Planner with a match that is not executable');
-  await deletePart(cube.iri);
+  await deletePart(cylinder.iri);
 });
 
 test('a noGrasp change drops the plan; the planner plans the part again; "Plan again" replans', async ({ page }) => {

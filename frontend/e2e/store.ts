@@ -32,6 +32,21 @@ export async function addBox(name: string, label = `E2E ${name}`, size: [number,
   return { iri: G + name, label, face: (n) => `${ns}Face${n}` };
 }
 
+/**
+ * A copy of a demo part (`ontologies/parts/<file>.ttl`) under its own name and namespace, so that a
+ * test plans it without touching the demo part: its faces keep their numbers.
+ */
+export async function addDemoCopy(file: string, demoName: string, name: string, label = `E2E ${name}`): Promise<Box> {
+  await deletePart(G + name);
+  const ns = `http://kb.local/rest/kb/cad/e2e-${name.toLowerCase()}.owl`;
+  const turtle = readFileSync(join(here, '..', '..', 'ontologies', 'parts', `${file}.ttl`), 'utf8')
+    .split(`http://kb.local/rest/kb/cad/${file}.owl`).join(ns)
+    .split(`grasp:${demoName} `).join(`grasp:${name} `)
+    .replace(/(smerobotics:Part ;\n\s+rdfs:label )"[^"]*"/, `$1${JSON.stringify(label)}`);
+  await post('/statements', turtle, 'text/turtle');
+  return { iri: G + name, label, face: (n) => `${ns}#Face${n}` };
+}
+
 export async function deletePart(iri: string): Promise<void> {
   await update(sparql('parts/delete.ru').replace(/VALUES \?object \{\s*\}/g, `VALUES ?object { <${iri}> }`));
 }

@@ -178,8 +178,8 @@ describe('plain words', () => {
       ],
     });
     expect(mainCause(reason)).toBe('the left finger hits the table at the pre-grasp opening');
-    expect(mainCause('the contacts miss the face')).toBe('the contacts miss the face');
-    expect(notExecutableText('the contacts miss the face')).toEqual({ summary: 'No pose of this match can be sampled:', causes: ['the contacts miss the face'] });
+    expect(mainCause('the notches miss the face here')).toBe('the notches miss the face here');
+    expect(notExecutableText('the notches miss the face here')).toEqual({ summary: 'No pose of this match can be sampled:', causes: ['the notches miss the face here'] });
     expect(notExecutableText('the faces are 123.456 mm apart, beyond what the fingers\' joints reach').causes)
       .toEqual(['the faces are 123.46 mm apart, beyond what the fingers\' joints reach']);
     // a grip that cannot carry the part: the store's sentence as it is, in the list and on the card

@@ -906,9 +906,13 @@ public final class PosePlanner {
                         String id = String.format(Locale.ROOT, "t%d-r%02d-%s", p + 1, k, s == 0 ? "a" : "b");
                         // slid along the axis to keep the finger tips off the table (an upright shaft)
                         Candidate cand = new Candidate(id, pose, q, qPre, approach, centre);
-                        cand = cand.shifted(lift(pose, q, qPre, approach, u));
+                        double[] lifted = lift(pose, q, qPre, approach, u);
+                        cand = cand.shifted(lifted);
                         if (!contactsOnFace(cand.pose(), q, face, r, cand.jawCentre(), u)) {
-                            drop("the contacts miss the face");
+                            // an operator can act on where the fingers went, not on "contacts"
+                            drop(Vec.norm(lifted) > 0
+                                    ? "the fingers would reach below the table; raised above it, they no longer reach the face"
+                                    : (pins ? "the pins" : "the notches") + " miss the face here");
                             continue;
                         }
                         candidates.add(cand);
@@ -1249,9 +1253,21 @@ public final class PosePlanner {
             }
             cup = padRegion(pad);
             cupRadius = radius;
+            if (Vec.dot(nFace, part.up) < -Math.cos(Math.toRadians(10)) && part.height(v(face.planePoint())) < 0.5) {
+                drop("the face lies on the table: the cup cannot reach it (rest the part on another face to grip this one)");
+                return;
+            }
             List<double[]> points = samplePoints(face.region(), radius + 1e-3);
             if (points.isEmpty()) {
-                drop(String.format(Locale.ROOT, "no point of the face holds the whole cup (radius %.3f mm): holes or edges under it everywhere", radius));
+                // in numbers: how wide the face is where it is widest, against the cup (to 0.1 mm: a finer
+                // circle costs more than the whole plan on a face with a finely divided hole)
+                double widest = face.region().isEmpty() ? 0
+                        : new MaximumInscribedCircle(face.region(), 0.02).getRadiusLine().getLength();
+                drop(widest >= radius - 0.05
+                        ? String.format(Locale.ROOT, "the cup (\u00d8 %.1f mm) is as wide as the face where it is widest (%.1f mm): "
+                                + "its rim would sit on the face's edges, with nothing to spare for a seal", 2 * radius, 2 * widest)
+                        : String.format(Locale.ROOT, "the cup (radius %.1f mm) fits nowhere on the face clear of holes and edges: "
+                                + "the face's widest spot holds a circle of radius %.1f mm", radius, widest));
                 return;
             }
             double[] e = Vec.perpendicular(nCup);

@@ -41,10 +41,11 @@ class GraspsPeopleTakeTest {
     @BeforeAll
     static void plan() {
         kb = new PlanningStore(TestParts.hexNut(), TestParts.cube80("SteelCube", "Steel"),
-                TestParts.cube80("AluminiumCube", "Aluminium"), TestParts.rod(), TestParts.uprightCylinder());
+                TestParts.cube80("AluminiumCube", "Aluminium"), TestParts.rod(), TestParts.uprightCylinder(), TestParts.bar());
         for (String part : List.of(TestParts.HEX_NUT, TestParts.STEEL_CUBE, TestParts.ALUMINIUM_CUBE, TestParts.ROD)) {
             kb.plan(part, PlanningStore.SCHUNK);
         }
+        kb.plan(TestParts.BAR, PlanningStore.VACUUM);
     }
 
     @AfterAll
@@ -211,6 +212,31 @@ class GraspsPeopleTakeTest {
             }
         }
         assertTrue(fromTheSide > 0, "the flat pads hold the upright cylinder from the side");
+    }
+
+    /**
+     * The suction cup on a 12 mm square bar 120 mm long, lying: its long faces are 1,440 mm², more
+     * than the 707 mm² of the 30 mm cup (valid), but 12 mm wide, so the widest circle on them has a
+     * radius of 6 mm against the cup's 15: the reason says so in numbers. The bottom face lies on the
+     * table (the four long faces tie; as drawn it rests on face 1): the reason says to rest it on another.
+     */
+    @Test
+    void theSuctionCupSaysInNumbersWhyItFitsNowhereAndWhichFaceLiesOnTheTable() {
+        String bar = "http://kb.local/rest/kb/cad/square-bar.owl#";
+        Map<String, String> reasons = new HashMap<>();
+        for (BindingSet b : kb.forPair("planning/modes.rq", TestParts.BAR, PlanningStore.VACUUM)) {
+            if (((Literal) b.getValue("isValid")).booleanValue()) {
+                assertFalse(((Literal) b.getValue("isExecutable")).booleanValue(), b.toString());
+                reasons.put(b.getValue("faces").stringValue().replace(bar, ""), b.getValue("reason").stringValue());
+            }
+        }
+        assertEquals(java.util.Set.of("Face1", "Face2", "Face5", "Face6"), reasons.keySet(), reasons.toString());
+        assertEquals("the face lies on the table: the cup cannot reach it (rest the part on another face to grip this one)",
+                reasons.get("Face1"));
+        for (String face : List.of("Face2", "Face5", "Face6")) {
+            assertEquals("the cup (radius 15.0 mm) fits nowhere on the face clear of holes and edges: "
+                    + "the face's widest spot holds a circle of radius 6.0 mm", reasons.get(face), face);
+        }
     }
 
     private static BindingSet mode(String object, String faces) {

@@ -227,7 +227,7 @@ class PoseGeometryTest {
                 String reason = b.getValue("reason").stringValue();
                 // lying (its default placement), the notch along the axis means fingers beside it, into the table
                 assertTrue(reason.contains("hits the table") || reason.contains("FingerLeft hits the part")
-                        || reason.contains("the contacts miss the face"), reason);
+                        || reason.contains("no longer reach the face") || reason.contains("the notches miss the face"), reason);
             }
         }
         assertTrue(pads, "the flat pads hold the cylinder");

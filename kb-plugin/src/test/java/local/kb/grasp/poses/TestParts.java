@@ -118,6 +118,14 @@ final class TestParts {
                 local.kb.grasp.parts.Solids.cylinder(0, 0, 5, 0, 200, java.util.Set.of()));
     }
 
+    static final String BAR = PlanningStore.GRASP + "SquareBar";
+
+    /** A square bar [0,120] × [0,12] × [0,12], lying: faces as Solids.box (1 z=0, 2 z=12, 3 x=0, 4 x=120, 5 y=0, 6 y=12). */
+    static String bar() {
+        return OntoBrepWriter.partDocument("SquareBar", "Square bar 12 x 120", "square-bar",
+                local.kb.grasp.parts.Solids.box(0, 120, 0, 12, 0, 12, java.util.Set.of()));
+    }
+
     /** An 80 mm cube [0,80]³ of the given material (a smerobotics:Material's local name): faces as Solids.box. */
     static String cube80(String name, String material) {
         String doc = OntoBrepWriter.partDocument(name, name, local.kb.grasp.parts.Solids.stem(name),
