@@ -25,9 +25,10 @@ import local.kb.grasp.planning.GraspPlanner;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * The pose planner's targets (issue 9, docs/benchmarks.md): all poses of all valid modes of
- * every demo part with the Schunk gripper planned, collision-checked and stored by
- * {@code planning/plan.ru} (≤ 1 s per part), and a 100,000-triangle part (≤ 5 s), on an RDF4J
+ * The pose planner's targets (issues 9 and 17, docs/benchmarks.md): all poses of all valid modes
+ * of every demo part with either gripper (the Schunk, the suction gripper) planned, collision-checked,
+ * weighed and stored by {@code planning/plan.ru} (≤ 1 s per part and gripper), and a
+ * 100,000-triangle part with the Schunk (≤ 5 s), on an RDF4J
  * store without inference (what the product's store becomes). Each figure comes with a
  * baseline measured on the same store in the same run: the matching query of the same pair
  * (demo parts) and reading the part's triangles through brep/triangles.rq (the big part).
@@ -36,6 +37,8 @@ import local.kb.grasp.sparql.SparqlFiles;
 public final class PoseBenchmark {
     private static final String GRASP = "http://kb.local/rest/kb/bd-thesis-dev.owl#";
     private static final String SCHUNK = "http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox";
+    private static final String VACUUM = "http://kb.local/rest/kb/smerobotics.owl#VacuumGripperSC30";
+    private static final List<String> GRIPPERS = List.of(SCHUNK, VACUUM);
     private static final List<String> PARTS = List.of("CubeBlock", "CylinderBasic", "GraspDevObj", "BearingRing",
             "SlottedBlock", "FlangedShaft");
     /** A bearing ring (r 30/20, 15 high) with 12,500 segments per circle: 100,000 triangles. */
@@ -60,22 +63,28 @@ public final class PoseBenchmark {
             GraspPlanner planner = new GraspPlanner(c, files);
             for (int i = 0; i < 3; i++) { // compile the planner's paths first, as a running server has
                 for (String part : PARTS) {
-                    planner.planPoses(GRASP + part, SCHUNK);
+                    for (String gripper : GRIPPERS) {
+                        planner.planPoses(GRASP + part, gripper);
+                    }
                 }
             }
-            System.out.println("pose planning, Schunk WSG 50-110, MemoryStore without inference (median of 5 after a warm-up):");
+            System.out.println("pose planning, MemoryStore without inference (median of 5 after a warm-up), on "
+                    + (java.util.concurrent.ForkJoinPool.getCommonPoolParallelism() + 1) + " threads:");
             double worst = 0;
-            for (String part : PARTS) {
-                String object = GRASP + part;
-                double plan = median(5, () -> planner.planPoses(object, SCHUNK));
-                String matches = SparqlFiles.appendValues(files.read("planning/matches.rq"), "(?object ?gripper)",
-                        List.of("(<" + object + "> <" + SCHUNK + ">)"));
-                double match = median(5, () -> QueryResults.asList(c.prepareTupleQuery(matches).evaluate()));
-                worst = Math.max(worst, plan);
-                System.out.println(String.format(Locale.ROOT, "  %-13s plan.ru %6.0f ms  (%s)  matches.rq %4.0f ms  ratio %4.1f",
-                        part, plan * 1000, counts(c, object), match * 1000, plan / match));
+            for (String gripper : GRIPPERS) {
+                System.out.println("  " + gripper.substring(gripper.indexOf('#') + 1) + ":");
+                for (String part : PARTS) {
+                    String object = GRASP + part;
+                    double plan = median(5, () -> planner.planPoses(object, gripper));
+                    String matches = SparqlFiles.appendValues(files.read("planning/matches.rq"), "(?object ?gripper)",
+                            List.of("(<" + object + "> <" + gripper + ">)"));
+                    double match = median(5, () -> QueryResults.asList(c.prepareTupleQuery(matches).evaluate()));
+                    worst = Math.max(worst, plan);
+                    System.out.println(String.format(Locale.ROOT, "    %-13s plan.ru %6.0f ms  (%s)  matches.rq %4.0f ms  ratio %4.1f",
+                            part, plan * 1000, counts(c, object, gripper), match * 1000, plan / match));
+                }
             }
-            System.out.println(String.format(Locale.ROOT, "  slowest part %.0f ms (target <= 1000 ms)", worst * 1000));
+            System.out.println(String.format(Locale.ROOT, "  slowest part and gripper %.0f ms (target <= 1000 ms)", worst * 1000));
 
             long t0 = System.nanoTime();
             Brep ring = Solids.ring(new Brep(FINE_SEGMENTS), 30, 20, 0, 15, Set.of(4));
@@ -93,16 +102,16 @@ public final class PoseBenchmark {
             System.out.println(String.format(Locale.ROOT,
                     "  %,d-triangle ring (generated and annotated in %.1f s): plan.ru first %.2f s, then %.2f s, %.2f s (%s); "
                             + "brep/triangles.rq %.2f s, ratio (first) %.1f (target <= 5 s)",
-                    triangles, setup, runs.get(0), runs.get(1), runs.get(2), counts(c, fine), baseline, runs.get(0) / baseline));
+                    triangles, setup, runs.get(0), runs.get(1), runs.get(2), counts(c, fine, SCHUNK), baseline, runs.get(0) / baseline));
         } finally {
             repository.shutDown();
         }
     }
 
-    /** "modes m (v valid, e executable), p poses of c candidates" of the object with the Schunk gripper. */
-    private String counts(RepositoryConnection c, String object) {
+    /** "modes m (v valid, e executable), p poses of c candidates" of the object with the gripper. */
+    private String counts(RepositoryConnection c, String object, String gripper) {
         List<BindingSet> rows = QueryResults.asList(c.prepareTupleQuery(SparqlFiles.appendValues(files.read("planning/modes.rq"),
-                "(?object ?gripper)", List.of("(<" + object + "> <" + SCHUNK + ">)"))).evaluate());
+                "(?object ?gripper)", List.of("(<" + object + "> <" + gripper + ">)"))).evaluate());
         java.util.Map<String, BindingSet> modes = new java.util.LinkedHashMap<>();
         rows.forEach(b -> modes.putIfAbsent(b.getValue("mode").stringValue(), b));
         long valid = modes.values().stream().filter(b -> bool(b, "isValid")).count();
