@@ -35,7 +35,7 @@ def main(argv: list[str] | None = None) -> int:
         print(f"import-step: cannot read {args.file}: {e.strerror}", file=sys.stderr)
         return 1
     try:
-        result = convert(data, args.name, options)
+        result = convert(data, args.name, options, file_name=args.file)
     except StepImportError as e:
         print(f"import-step: {args.file}: {e}", file=sys.stderr)
         return 1
@@ -46,8 +46,9 @@ def main(argv: list[str] | None = None) -> int:
           f"in {time.perf_counter() - started:.1f} s", file=sys.stderr)
     for p in result.parts:
         kinds = ", ".join(f"{n} {k}" for k, n in sorted(p.stats.by_surface.items()))
-        print(f"  {p.label} <{p.iri}>: {kinds}" + (f" ({p.stats.recognised} recognised from B-splines)"
-                                                  if p.stats.recognised else ""), file=sys.stderr)
+        notes = ([f"{p.stats.recognised} recognised from B-splines"] if p.stats.recognised else []) + \
+            ([f"{p.stats.merged_faces} faces of the file joined to others on the same surface"] if p.stats.merged_faces else [])
+        print(f"  {p.label} <{p.iri}>: {kinds}" + (f" ({'; '.join(notes)})" if notes else ""), file=sys.stderr)
     for w in result.warnings:
         print(f"  warning: {w}", file=sys.stderr)
     return 0

@@ -26,6 +26,7 @@ from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Shell, TopoDS_Solid
 
 from . import reading
+from .merging import Merged, merge_faces
 from .errors import StepImportError
 from .ontobrep import Counters, PartStats, PartWriter, shape_map, size_of
 from .binary_rdf import BinaryRdfWriter
@@ -46,6 +47,7 @@ class Options:
     angular_deflection: float = 0.1      # radians: BRepMesh then cuts a circle into ~126 segments (planar areas within ~0.05 %)
     parallel: bool = False               # BRepMesh threads per part: no faster on 2 cores shared with the store
     binary: bool = False                 # RDF4J's binary RDF instead of Turtle (what the GUI uploads: read 7x faster)
+    merge_faces: bool = True             # faces on one surface joined into one (merging.py); off: as the file splits them
 
     def check(self) -> None:
         if not (0 < self.relative_deflection <= 0.1):
@@ -150,10 +152,34 @@ def _compound(shapes):
     return compound
 
 
-def _label_parts(parts: list[_Part], name: str | None) -> None:
-    fallback = "Part"
+# product names that name nothing: left empty, "(Unsaved)", a translator's or a CAD system's
+# default ("Open CASCADE STEP translator 7.5 1", "Rhino Product", "Body", "PartBody", "Solid1")
+GENERIC_NAME = re.compile(
+    r"\A(?:\(?(?:unsaved|untitled|unnamed|no ?name|none|default|null)\)?"
+    r"|.*\btranslator\b.*|rhino product|(?:body|part|part ?body|solid|product|component|shape|mesh|main body)[\s_-]*\d*)\Z",
+    re.IGNORECASE)
+
+
+def meaningful(name: str | None) -> bool:
+    """Whether a STEP product name names the part (and is no exporter's default)."""
+    return bool(name and name.strip() and not GENERIC_NAME.match(name.strip()))
+
+
+def file_label(file_name: str | None) -> str | None:
+    """The label a file's name gives ("nema17-bracket.STEP" → "nema17-bracket"), None for none."""
+    if not file_name:
+        return None
+    base = re.split(r"[\\/]", file_name.strip())[-1]
+    stem = re.sub(r"\.(step|stp|p21)\Z", "", base, flags=re.IGNORECASE).strip()
+    return stem or None
+
+
+def _label_parts(parts: list[_Part], name: str | None, fallback: str) -> None:
+    """Labels: the product name where it names something, else ``fallback`` (the assembly's name,
+    the file's name); several parts of one label are numbered in the file's order ("Bolt 1",
+    "Bolt 2"); with ``name`` (given by the operator) one part takes it, several are "name: label"."""
     for part in parts:
-        if not part.base_label:
+        if not meaningful(part.base_label):
             part.base_label = fallback
     counts: dict[str, int] = {}
     for part in parts:
@@ -199,7 +225,9 @@ def _matrix(out: TurtleWriter | BinaryRdfWriter, term: str, location: TopLoc_Loc
     out.block(term, "cad:TransformationMatrix", pairs)
 
 
-def convert(data: bytes, name: str | None = None, options: Options | None = None) -> Result:
+def convert(data: bytes, name: str | None = None, options: Options | None = None, file_name: str | None = None) -> Result:
+    """``name``: the label the operator gives (the part's, or the assembly's); ``file_name``: the
+    uploaded file's name, what parts are labelled after when the file names them with nothing."""
     options = options or Options()
     options.check()
     name = (name or "").strip() or None
@@ -210,12 +238,13 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
     parts = [p for product in content.products for p in _parts_of(product, warnings)]
     if not parts:
         raise StepImportError("the STEP file contains no solid and no face: there is nothing to grasp")
-    _label_parts(parts, name)
+    assembly_name = next((a.name for a in content.assemblies if meaningful(a.name)), None)
+    _label_parts(parts, name, assembly_name or file_label(file_name) or "Part")
     digest = hashlib.sha256(data).hexdigest()
     top = (content.assemblies[0].name if content.assemblies else parts[0].product.name) or "step-part"
     stem = f"{slug(top) or 'step-part'}-{digest[:HASH_CHARS]}"
     namespace = f"{NAMESPACE_BASE}{stem}.owl#"
-    assembly_label = name or (content.assemblies[0].name if content.assemblies else "") or "Assembly"
+    assembly_label = name or assembly_name or file_label(file_name) or "Assembly"
     locals_ = _local_names([p.label for p in parts] + [assembly_label])
     for part, local in zip(parts, locals_):
         part.local = local
@@ -233,6 +262,11 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
     summaries: list[PartSummary] = []
     bodies: list[tuple[_Part, PartWriter]] = []
     for part in parts:
+        merged = merge_faces(part.solid) if options.merge_faces else Merged(part.solid, 0, 0)
+        if merged.error:
+            warnings.append(f'the faces of part "{part.label}" that lie on one surface could not be joined '
+                            f'({merged.error}): they are imported as the file splits them')
+        part.solid = merged.shape
         size = size_of(part.solid)
         writer = PartWriter(out, counters, max(size * options.relative_deflection, 1e-6),
                             options.angular_deflection, options.parallel)
@@ -241,6 +275,7 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
         compound = out.local(counters.next("Compound"))
         out.block(object_term, "smerobotics:Part", [("rdfs:label", string(part.label)), ("smerobotics:shape", compound)])
         writer.write(part.solid, part.closed, compound)
+        writer.stats.merged_faces = merged.merged
         bodies.append((part, writer))
         summaries.append(PartSummary(namespace + part.local, part.label, writer.stats))
         if not part.closed:

@@ -58,6 +58,7 @@ class PartStats:
     faces: int = 0
     by_surface: dict[str, int] = field(default_factory=dict)
     recognised: int = 0        # free-form faces written as analytic surfaces
+    merged_faces: int = 0      # faces of the file joined into others on the same surface (step_import.merging)
     triangles: int = 0
     untriangulated: list[str] = field(default_factory=list)
     mesh_seconds: float = 0.0  # BRepMesh's share of writing the part

@@ -166,6 +166,31 @@ def bspline_cylinder() -> bytes:
     return write_step([("B-spline cylinder", bspline_cylinder_shape())])
 
 
+def split_cylinder_shape():
+    """A cylinder r = 20, z ∈ [0,50] about the z axis as most exporters write it: two half
+    cylinders (x > 0 and x < 0) fused, so the lateral surface is two 180° faces and each end
+    disc two half discs. Merged: 3 faces (the lateral one of area 2π·20·50, two discs of π·20²)."""
+    halves = [BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1), gp_Dir(x, 0, 0)), 20, 50, math.pi).Shape()
+              for x in (1, -1)]
+    return _fuse(*halves)
+
+
+def split_cylinder() -> bytes:
+    return write_step([("Cylinder in halves", split_cylinder_shape())])
+
+
+def stepped_block_shape():
+    """Two boxes fused: [0,20]×[0,20]×[0,10] and [20,40]×[0,20]×[0,20], a step up at x = 20.
+    The bottoms and the fronts (y = 0) and backs (y = 20) lie in one plane each and become one
+    face each; the two tops (z = 10 and z = 20) and the riser (x = 20) stay apart: 8 faces
+    (11 as fused)."""
+    return _fuse(_box(0, 0, 0, 20, 20, 10), _box(20, 0, 0, 20, 20, 20))
+
+
+def stepped_block() -> bytes:
+    return write_step([("Stepped block", stepped_block_shape())])
+
+
 def plate_shape():
     """Plate [0,100]×[0,60]×[0,8] with 5 through holes along z: (20,15) r 4, (50,15) r 5,
     (80,15) r 6, (30,42) r 7, (70,42) r 8. Top and bottom faces: 1 outer and 5 inner wires."""
@@ -310,6 +335,8 @@ TEST_PARTS = {
     "shaft.step": shaft,
     "bspline-cylinder.step": bspline_cylinder,
     "plate.step": plate,
+    "split-cylinder.step": split_cylinder,
+    "stepped-block.step": stepped_block,
     "assembly.step": assembly,
     "wire-only.step": wire_only,
     "repeated-names.step": repeated_names,

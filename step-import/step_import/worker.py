@@ -3,10 +3,10 @@
 Importing OpenCascade takes seconds; a worker that stays up answers a file in the time of
 its conversion. The protocol, one request at a time, on standard input and output:
 
-  request:  one JSON line {"length": N, "name": "…", "relativeDeflection": r, "angularDeflection": a,
+  request:  one JSON line {"length": N, "name": "…", "fileName": "…", "relativeDeflection": r, "angularDeflection": a,
             "format": "turtle"|"binary"} then N bytes of STEP
   answer:   one JSON line {"ok": true, "length": M, "mediaType": "text/turtle"|"application/x-binary-rdf",
-            "warnings": [...], "namespace": "…", "parts": [{"iri", "label", "faces"}], "seconds": s,
+            "warnings": [...], "namespace": "…", "parts": [{"iri", "label", "faces", "mergedFaces"}], "seconds": s,
             "timings": {"read", "mesh", "write"}} then M bytes of UTF-8 Turtle or binary RDF,
             or {"ok": false, "kind": "input"|"internal", "error": "…"} (input: the file is refused)
 
@@ -65,7 +65,7 @@ def serve(inp, out) -> None:
             if request.get("angularDeflection") is not None:
                 options.angular_deflection = float(request["angularDeflection"])
             options.binary = request.get("format") == "binary"
-            result = convert(data, request.get("name"), options)
+            result = convert(data, request.get("name"), options, file_name=request.get("fileName"))
         except StepImportError as e:
             _answer(out, {"ok": False, "kind": "input", "error": str(e)})
             continue
@@ -76,7 +76,8 @@ def serve(inp, out) -> None:
         body = result.document
         _answer(out, {
             "ok": True, "length": len(body), "mediaType": result.media_type, "warnings": result.warnings, "namespace": result.namespace,
-            "parts": [{"iri": p.iri, "label": p.label, "faces": p.stats.faces} for p in result.parts],
+            "parts": [{"iri": p.iri, "label": p.label, "faces": p.stats.faces, "mergedFaces": p.stats.merged_faces}
+                      for p in result.parts],
             "seconds": round(time.perf_counter() - started, 3),
             "timings": {k: round(v, 3) for k, v in result.timings.items()},
         }, body)

@@ -34,9 +34,12 @@ export class StepImport {
   /** `onSent`: the share of the file sent so far (0..1); the conversion follows. */
   convert(file: Blob, onSent?: (fraction: number) => void): Promise<StepConversion> {
     const url = this.url;
+    // the file's name labels the parts whose STEP product name names nothing ("(Unsaved)", "Body")
+    const name = file instanceof File ? file.name : '';
+    const target = name ? `${url}${url.includes('?') ? '&' : '?'}file=${encodeURIComponent(name)}` : url;
     return new Promise((resolve, reject) => {
       const xhr = new XMLHttpRequest();
-      xhr.open('POST', url);
+      xhr.open('POST', target);
       // browsers give .step files no type, or a wrong one: the endpoint wants it said
       xhr.setRequestHeader('Content-Type', 'model/step');
       xhr.setRequestHeader('Accept', ACCEPT);

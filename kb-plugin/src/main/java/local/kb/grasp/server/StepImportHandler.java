@@ -19,7 +19,8 @@ import java.util.concurrent.TimeUnit;
  * RDF4J's binary RDF format instead, which a store reads ~7× faster than Turtle (the GUI does).
  *
  * <p>Query parameters: {@code name} (the part's label; an assembly's, with one part per solid),
- * {@code deflection} (mesh deflection as a fraction of each part's size, default 0.001) and
+ * {@code file} (the uploaded file's name: the label of parts whose STEP product name names
+ * nothing, such as "(Unsaved)" or a translator's name), {@code deflection} (mesh deflection as a fraction of each part's size, default 0.001) and
  * {@code angularDeflection} (radians, default 0.1). Answer headers: {@code X-Import-Warnings}
  * (a JSON array of sentences, ASCII, e.g. faces OpenCascade could not triangulate),
  * {@code X-Import-Namespace} (the namespace of every IRI the file got: the same file always
@@ -64,6 +65,9 @@ final class StepImportHandler implements AutoCloseable {
         ObjectNode options = JsonNodeFactory.instance.objectNode();
         String name = params.first("name");
         if (name != null && !name.isBlank()) options.put("name", name.trim());
+        // the uploaded file's name: what parts are labelled after when the file names them with nothing
+        String file = params.first("file");
+        if (file != null && !file.isBlank()) options.put("fileName", file.trim());
         putNumber(options, params, "deflection", "relativeDeflection");
         putNumber(options, params, "angularDeflection", "angularDeflection");
         // a client that accepts neither (e.g. only JSON, for errors) gets Turtle, as before there was a choice

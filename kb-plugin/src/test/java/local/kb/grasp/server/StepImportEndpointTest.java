@@ -240,6 +240,22 @@ class StepImportEndpointTest {
                 "PlanarParallelOnCylinderFromOutsideGrasp", new int[] {1, 0}), schunkMatches(cylinder));
     }
 
+    /**
+     * The same Ø40 × 50 cylinder as most exporters write it, in two 180° halves with half discs at
+     * its ends (OpenCascade's own reading of the file: 6 faces): imported, the halves are one face,
+     * so the conditions and matches are those of the whole cylinder above, one cylindrical
+     * condition (not one per half, each of which no shaft grasp could use).
+     */
+    @Test
+    void cylinderWrittenInHalvesArrivesWhole() throws Exception {
+        String cylinder = importAndUpload("split-cylinder.step", "").get("Cylinder in halves");
+        annotate(cylinder);
+        assertConditions(List.of(c("TwoParallelPlanarFacesOutwards", 50, 400 * PI), c("CylindricalFaceOutwards", 20),
+                c("PlanarFaceOutwards", 400 * PI), c("PlanarFaceOutwards", 400 * PI)), conditions(cylinder));
+        assertMatches(Map.of("PlanarParallelFromOutsideGrasp", new int[] {1, 0}, "VShapedNotchFromOutsideGrasp", new int[] {1, 0},
+                "PlanarParallelOnCylinderFromOutsideGrasp", new int[] {1, 0}), schunkMatches(cylinder));
+    }
+
     @Test
     void assemblyOfTwoSolidsOneOfThemTwice() throws Exception {
         Map<String, String> objects = importAndUpload("assembly.step", "");

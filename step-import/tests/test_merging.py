@@ -1,0 +1,43 @@
+"""Faces that lie on one surface arrive as one face (step_import.merging): a cylinder written as two
+halves, planes split where two boxes were fused. Face counts as written come from OpenCascade's own
+plain reading of the same file; what they must become, and the areas, by hand."""
+import math
+
+import pytest
+
+import occ_reference
+from ontobrep_graph import CAD
+from test_mapping import kinds, only_part
+
+PI = math.pi
+
+
+def test_a_cylinder_written_in_halves_is_one_cylindrical_face(converted):
+    c = converted("split_cylinder")
+    written = list(occ_reference.faces(occ_reference.read_shape(c.step)))
+    assert len(written) == 6  # two half cylinders, four half discs: what the file says
+    g = c.graph
+    part = only_part(c)
+    assert kinds(c, part) == {"CylindricalSurface": 1, "Plane": 2}
+    [lateral] = [f for f in g.faces(part) if g.kind(f) == "CylindricalSurface"]
+    assert g.number(g.surface(lateral), CAD.radius) == pytest.approx(20, abs=1e-6)
+    # the whole lateral surface, meshed all round: 2π·20·50 (chords: within 0.1 %)
+    assert g.area(lateral) == pytest.approx(2 * PI * 20 * 50, rel=1e-3)
+    for disc in (f for f in g.faces(part) if g.kind(f) == "Plane"):
+        assert g.area(disc) == pytest.approx(PI * 20 ** 2, rel=1e-3)
+    # its triangles go all the way round the axis: points at every quarter of the turn
+    angles = {int(math.degrees(math.atan2(p[1], p[0])) // 90) % 4 for t in g.triangles(lateral) for p in t}
+    assert angles == {0, 1, 2, 3}
+    assert c.result.parts[0].stats.merged_faces == 3
+
+
+def test_coplanar_faces_join_and_faces_across_a_real_edge_stay_apart(converted):
+    c = converted("stepped_block")
+    assert len(list(occ_reference.faces(occ_reference.read_shape(c.step)))) == 11
+    g = c.graph
+    part = only_part(c)
+    assert kinds(c, part) == {"Plane": 8}
+    areas = sorted(round(g.area(f), 6) for f in g.faces(part))
+    # bottom 40×20, front and back L-shaped 20×10 + 20×20, the two tops 20×20, the ends 20×10 and 20×20, the riser 20×10
+    assert areas == sorted([800.0, 600.0, 600.0, 400.0, 400.0, 200.0, 400.0, 200.0])
+    assert c.result.parts[0].stats.merged_faces == 3
