@@ -249,6 +249,26 @@ test('the STEP import\'s warnings are shown with the added part', async ({ page 
   await deleteStepFile(sliver);
 });
 
+test('a cylinder an exporter wrote in halves, named "(Unsaved)": one face, labelled after the file, the import\'s report shown', async ({ page }) => {
+  // step_import.samples: a Ø40 × 50 cylinder as two half cylinders with half discs (6 faces in the file)
+  const step = stepSample('unnamed-split-cylinder.step');
+  await deleteStepFile(step);
+  await page.goto(base() + '/parts');
+  await expect(rows(page).first()).toBeVisible();
+  await chooseFile(page, 'nema17-rod.step', step);
+  await expect(page.getByTestId('upload-done')).toContainText('nema17-rod.step: added nema17-rod.');
+  const [iri] = [...(await partsOfStepFile(step)).keys()];
+  // the lateral face whole, the two discs whole: 3 faces
+  await expect(row(page, iri).locator('td').nth(1)).toHaveText('3');
+  const report = page.getByTestId('import-report');
+  await expect(report).toContainText('The STEP import made nema17-rod.step as its designer drew it:');
+  await expect(report.locator('li')).toHaveText(['nema17-rod: 3 faces of the file lay on one surface with others and were joined to them '
+    + '(a cylinder written in halves is one face): 3 faces']);
+  await expect(page.getByTestId('import-warnings')).toHaveCount(0);
+  await expectAccessible(page, 'the part list with the STEP import\'s report');
+  await deleteStepFile(step);
+});
+
 test('the STEP import as its own service (beside a stock RDF4J Server): its URL in Settings, CORS, its body limit, switched off', async ({ page }) => {
   type Service = { url: string; stop(): Promise<void> };
   // two StepImportServer processes on other origins than the GUI's, which they allow (CORS_ORIGINS)

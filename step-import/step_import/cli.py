@@ -49,6 +49,8 @@ def main(argv: list[str] | None = None) -> int:
         notes = ([f"{p.stats.recognised} recognised from B-splines"] if p.stats.recognised else []) + \
             ([f"{p.stats.merged_faces} faces of the file joined to others on the same surface"] if p.stats.merged_faces else [])
         print(f"  {p.label} <{p.iri}>: {kinds}" + (f" ({'; '.join(notes)})" if notes else ""), file=sys.stderr)
+    for line in result.report:
+        print(f"  {line}", file=sys.stderr)
     for w in result.warnings:
         print(f"  warning: {w}", file=sys.stderr)
     return 0

@@ -70,6 +70,8 @@ class Result:
     namespace: str
     parts: list[PartSummary]
     warnings: list[str] = field(default_factory=list)
+    # what the conversion did that an operator may want to know (faces joined, surfaces recognised)
+    report: list[str] = field(default_factory=list)
     assembly: str | None = None
     timings: dict[str, float] = field(default_factory=dict)  # seconds: read (STEP into shapes), mesh, write
 
@@ -285,6 +287,7 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
             warnings.append(f'{face} of part "{part.label}" could not be triangulated by OpenCascade: '
                             f'it is imported without triangles (not drawn, no area)')
 
+    report = [line for part, writer in bodies for line in _report(part.label, writer.stats)]
     assembly_iri = None
     if content.assemblies or any(len(p.instances) > 1 for p in parts):
         assembly_iri = _write_assembly(out, content, parts, locals_[-1], assembly_label, counters)
@@ -294,7 +297,22 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
     mesh_seconds = sum(s.stats.mesh_seconds for s in summaries)
     total = time.perf_counter() - started
     timings = {"read": read_seconds, "mesh": mesh_seconds, "write": total - read_seconds - mesh_seconds}
-    return Result(document, out.media_type, namespace, summaries, warnings, assembly_iri, timings)
+    return Result(document, out.media_type, namespace, summaries, warnings, report, assembly_iri, timings)
+
+
+def _report(label: str, stats: PartStats) -> list[str]:
+    """What the conversion did to one part, in words (the GUI shows them after an upload)."""
+    lines = []
+    if stats.merged_faces:
+        n = stats.merged_faces
+        lines.append(f'{label}: {n} face{"s" if n != 1 else ""} of the file lay on one surface with others and '
+                     f'{"were" if n != 1 else "was"} joined to {"them" if n != 1 else "it"} '
+                     f'(a cylinder written in halves is one face): {stats.faces} faces')
+    if stats.recognised:
+        n = stats.recognised
+        lines.append(f'{label}: {n} face{"s" if n != 1 else ""} written as free-form (B-spline) surface{"s" if n != 1 else ""} '
+                     f'{"were" if n != 1 else "was"} recognised as plane, cylinder, cone, sphere or torus')
+    return lines
 
 
 def _write_assembly(out, content, parts, local, label, counters) -> str:

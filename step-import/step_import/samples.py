@@ -179,6 +179,11 @@ def split_cylinder() -> bytes:
     return write_step([("Cylinder in halves", split_cylinder_shape())])
 
 
+def unnamed_split_cylinder() -> bytes:
+    """The cylinder in halves as an exporter that names nothing writes it: product "(Unsaved)"."""
+    return write_step([("(Unsaved)", split_cylinder_shape())])
+
+
 def stepped_block_shape():
     """Two boxes fused: [0,20]×[0,20]×[0,10] and [20,40]×[0,20]×[0,20], a step up at x = 20.
     The bottoms and the fronts (y = 0) and backs (y = 20) lie in one plane each and become one
@@ -336,6 +341,7 @@ TEST_PARTS = {
     "bspline-cylinder.step": bspline_cylinder,
     "plate.step": plate,
     "split-cylinder.step": split_cylinder,
+    "unnamed-split-cylinder.step": unnamed_split_cylinder,
     "stepped-block.step": stepped_block,
     "assembly.step": assembly,
     "wire-only.step": wire_only,

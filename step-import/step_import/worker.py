@@ -6,7 +6,7 @@ its conversion. The protocol, one request at a time, on standard input and outpu
   request:  one JSON line {"length": N, "name": "…", "fileName": "…", "relativeDeflection": r, "angularDeflection": a,
             "format": "turtle"|"binary"} then N bytes of STEP
   answer:   one JSON line {"ok": true, "length": M, "mediaType": "text/turtle"|"application/x-binary-rdf",
-            "warnings": [...], "namespace": "…", "parts": [{"iri", "label", "faces", "mergedFaces"}], "seconds": s,
+            "warnings": [...], "report": [...], "namespace": "…", "parts": [{"iri", "label", "faces", "mergedFaces"}], "seconds": s,
             "timings": {"read", "mesh", "write"}} then M bytes of UTF-8 Turtle or binary RDF,
             or {"ok": false, "kind": "input"|"internal", "error": "…"} (input: the file is refused)
 
@@ -75,7 +75,8 @@ def serve(inp, out) -> None:
             continue
         body = result.document
         _answer(out, {
-            "ok": True, "length": len(body), "mediaType": result.media_type, "warnings": result.warnings, "namespace": result.namespace,
+            "ok": True, "length": len(body), "mediaType": result.media_type, "warnings": result.warnings, "report": result.report,
+            "namespace": result.namespace,
             "parts": [{"iri": p.iri, "label": p.label, "faces": p.stats.faces, "mergedFaces": p.stats.merged_faces}
                       for p in result.parts],
             "seconds": round(time.perf_counter() - started, 3),

@@ -29,6 +29,16 @@ def test_a_cylinder_written_in_halves_is_one_cylindrical_face(converted):
     angles = {int(math.degrees(math.atan2(p[1], p[0])) // 90) % 4 for t in g.triangles(lateral) for p in t}
     assert angles == {0, 1, 2, 3}
     assert c.result.parts[0].stats.merged_faces == 3
+    # the report the GUI shows after an upload
+    assert c.result.report == ["Cylinder in halves: 3 faces of the file lay on one surface with others and were joined "
+                               "to them (a cylinder written in halves is one face): 3 faces"]
+
+
+def test_the_report_says_which_free_form_faces_were_recognised(converted):
+    # the B-spline cylinder: its lateral face and both discs written as B-splines (samples.py)
+    c = converted("bspline_cylinder")
+    assert c.result.report == ["B-spline cylinder: 3 faces written as free-form (B-spline) surfaces were recognised "
+                               "as plane, cylinder, cone, sphere or torus"]
 
 
 def test_coplanar_faces_join_and_faces_across_a_real_edge_stay_apart(converted):

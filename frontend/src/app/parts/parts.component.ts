@@ -22,6 +22,7 @@ interface Added {
   label: string;
   iris: string[];
   warnings: string[];
+  report: string[];
 }
 
 @Component({
@@ -117,7 +118,7 @@ export class PartsComponent implements OnInit {
       } else {
         const first = result.parts[0];
         this.added.set({ fileName: file.name, labels: labels(result.parts), iri: first.iri, label: first.label,
-          iris: result.parts.map((p) => p.iri), warnings: result.warnings });
+          iris: result.parts.map((p) => p.iri), warnings: result.warnings, report: result.report });
         // the list as the upload left it (PartsService keeps it): the way on ("Next") shares the store with nothing
         void this.refresh(5000);
       }

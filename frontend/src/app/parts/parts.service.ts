@@ -36,9 +36,10 @@ export interface UploadedPart {
 
 /**
  * How an upload ended: added, or refused because its part is already in the store (nothing
- * changed). `warnings`: what a conversion stage said about the file (the STEP import's).
+ * changed). `warnings`: what a conversion stage said about the file (the STEP import's);
+ * `report`: what it did to it (faces joined, surfaces recognised).
  */
-export type UploadResult = { status: 'added'; parts: UploadedPart[]; warnings: string[] }
+export type UploadResult = { status: 'added'; parts: UploadedPart[]; warnings: string[]; report: string[] }
   | { status: 'exists'; parts: UploadedPart[]; existing: UploadedPart[]; warnings: string[]; prepared: PreparedFile };
 
 /** One stage of an upload as the progress display names it ("Step 2 of 4: Uploading"). */
@@ -56,6 +57,8 @@ export interface PreparedFile {
   fileName: string;
   /** what the conversion said about the file, to show the operator */
   warnings: string[];
+  /** what the conversion did to the file (faces on one surface joined, …), to show the operator */
+  report?: string[];
   /** the one namespace of every IRI of a converted STEP file: the same file gets the same one */
   namespace?: string;
 }
@@ -135,7 +138,8 @@ export class PartsService {
   async prepare(file: Blob, fileName: string, onSent?: (fraction: number) => void): Promise<PreparedFile> {
     if (isStepFile(fileName)) {
       const converted = await this.stepImport.convert(file, onSent);
-      return { body: converted.rdf, contentType: converted.contentType, fileName, warnings: converted.warnings, namespace: converted.namespace || undefined };
+      return { body: converted.rdf, contentType: converted.contentType, fileName, warnings: converted.warnings, report: converted.report,
+        namespace: converted.namespace || undefined };
     }
     const contentType = contentTypeOf(fileName);
     if (!contentType) throw new KbError(`unknown file type; upload .ttl (Turtle), .owl/.rdf (RDF/XML), .jsonld (JSON-LD) or a STEP file (.step, .stp)`, 415);
@@ -204,7 +208,7 @@ export class PartsService {
       stage('Adding the part to the store');
       await staging.keep();
       this.rememberUpload(found, existing);
-      return { status: 'added', parts, warnings };
+      return { status: 'added', parts, warnings, report: prepared.report ?? [] };
     } catch (e) {
       await staging.drop();
       throw e;

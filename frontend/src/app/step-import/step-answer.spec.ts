@@ -22,7 +22,9 @@ describe('the answer headers of POST /import/step', () => {
       'x-import-parts': '2',
       'x-import-seconds': '0.131',
       'server-timing': 'read;dur=33, mesh;dur=84, write;dur=14',
+      'x-import-report': '["Cylinder: 3 faces of the file lay on one surface with others and were joined to them"]',
     }));
+    expect(info.report).toEqual(['Cylinder: 3 faces of the file lay on one surface with others and were joined to them']);
     expect(info.warnings).toEqual(['Face7 of part "Cube" could not be triangulated', 'part "Cube" is made of faces']);
     expect(info.namespace).toBe('http://kb.local/rest/kb/cad/fixture-804e58a4814b5a7d.owl#');
     expect(info.parts).toBe(2);
@@ -32,7 +34,7 @@ describe('the answer headers of POST /import/step', () => {
 
   it('goes without the headers (a server that hides them): no warnings, no namespace', () => {
     const info = readImportHeaders(headers({ 'x-import-warnings': 'not json' }));
-    expect(info).toEqual({ warnings: [], namespace: '', parts: 0, seconds: undefined, timings: {} });
+    expect(info).toEqual({ warnings: [], report: [], namespace: '', parts: 0, seconds: undefined, timings: {} });
   });
 });
 

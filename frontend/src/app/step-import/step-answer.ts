@@ -12,6 +12,8 @@ export function isStepFile(fileName: string): boolean {
 export interface StepImportInfo {
   /** sentences to show (e.g. a face OpenCascade could not triangulate) */
   warnings: string[];
+  /** what the conversion did, in sentences (faces on one surface joined, B-splines recognised) */
+  report: string[];
   /** the namespace of every IRI of the file: the same file always gets the same one */
   namespace: string;
   /** how many parts (smerobotics:Part) the file became */
@@ -22,15 +24,19 @@ export interface StepImportInfo {
   timings: Record<string, number>;
 }
 
-/** Reads X-Import-Warnings, X-Import-Namespace, X-Import-Parts, X-Import-Seconds and Server-Timing. */
+/** Reads X-Import-Warnings, X-Import-Report, X-Import-Namespace, X-Import-Parts, X-Import-Seconds and Server-Timing. */
 export function readImportHeaders(header: (name: string) => string | null): StepImportInfo {
-  let warnings: string[] = [];
-  try {
-    const parsed = JSON.parse(header('X-Import-Warnings') ?? '[]');
-    if (Array.isArray(parsed)) warnings = parsed.map(String);
-  } catch {
-    /* no readable warnings: none to show */
-  }
+  const sentences = (name: string): string[] => {
+    try {
+      const parsed = JSON.parse(header(name) ?? '[]');
+      return Array.isArray(parsed) ? parsed.map(String) : [];
+    } catch {
+      return []; // nothing readable: nothing to show
+    }
+  };
+  const warnings = sentences('X-Import-Warnings');
+  // an import service of an earlier version sends no report: none to show
+  const report = sentences('X-Import-Report');
   const number = (v: string | null) => (v !== null && v.trim() !== '' && Number.isFinite(Number(v)) ? Number(v) : undefined);
   const timings: Record<string, number> = {};
   for (const entry of (header('Server-Timing') ?? '').split(',')) {
@@ -40,6 +46,7 @@ export function readImportHeaders(header: (name: string) => string | null): Step
   }
   return {
     warnings,
+    report,
     namespace: (header('X-Import-Namespace') ?? '').trim(),
     parts: number(header('X-Import-Parts')) ?? 0,
     seconds: number(header('X-Import-Seconds')),

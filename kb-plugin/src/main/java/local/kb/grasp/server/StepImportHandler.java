@@ -23,6 +23,8 @@ import java.util.concurrent.TimeUnit;
  * nothing, such as "(Unsaved)" or a translator's name), {@code deflection} (mesh deflection as a fraction of each part's size, default 0.001) and
  * {@code angularDeflection} (radians, default 0.1). Answer headers: {@code X-Import-Warnings}
  * (a JSON array of sentences, ASCII, e.g. faces OpenCascade could not triangulate),
+ * {@code X-Import-Report} (the same, for what the conversion did: faces on one surface joined,
+ * free-form surfaces recognised),
  * {@code X-Import-Namespace} (the namespace of every IRI the file got: the same file always
  * gets the same one), {@code X-Import-Parts} (how many parts), {@code X-Import-Seconds} (the
  * conversion's own time in the worker) and {@code Server-Timing} (its phases: read, mesh, write). Limits: the server's body limit
@@ -76,6 +78,7 @@ final class StepImportHandler implements AutoCloseable {
         StepWorker.Conversion result = worker.convert(step, options, deadline, config.queryTimeoutSeconds());
         var headers = ex.getResponseHeaders();
         headers.set("X-Import-Warnings", ASCII_JSON.writeValueAsString(result.warnings()));
+        headers.set("X-Import-Report", ASCII_JSON.writeValueAsString(result.report()));
         headers.set("X-Import-Namespace", result.namespace());
         headers.set("X-Import-Parts", Integer.toString(result.parts()));
         headers.set("X-Import-Seconds", String.format(java.util.Locale.ROOT, "%.3f", result.seconds()));
@@ -83,7 +86,7 @@ final class StepImportHandler implements AutoCloseable {
         headers.set("Server-Timing", result.timings().entrySet().stream()
                 .map(e -> String.format(java.util.Locale.ROOT, "%s;dur=%.0f", e.getKey(), e.getValue() * 1000))
                 .collect(java.util.stream.Collectors.joining(", ")));
-        headers.set("Access-Control-Expose-Headers", "X-Import-Warnings, X-Import-Namespace, X-Import-Parts, X-Import-Seconds, Server-Timing");
+        headers.set("Access-Control-Expose-Headers", "X-Import-Warnings, X-Import-Report, X-Import-Namespace, X-Import-Parts, X-Import-Seconds, Server-Timing");
         headers.set("Vary", "Accept");
         String answerType = result.mediaType().equals("text/turtle") ? "text/turtle; charset=UTF-8" : result.mediaType();
         Exchanges.send(ex, 200, answerType, result.document());

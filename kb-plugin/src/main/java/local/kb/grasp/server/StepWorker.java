@@ -48,7 +48,7 @@ final class StepWorker implements AutoCloseable {
     private static final long START_SECONDS = 120;
 
     /** A finished conversion: the document (Turtle or binary RDF, {@code mediaType}) and what the worker says about it. */
-    record Conversion(byte[] document, String mediaType, List<String> warnings, String namespace, int parts,
+    record Conversion(byte[] document, String mediaType, List<String> warnings, List<String> report, String namespace, int parts,
                       double seconds, Map<String, Double> timings) {}
 
     private final StepImportConfig config;
@@ -271,9 +271,11 @@ final class StepWorker implements AutoCloseable {
             }
             List<String> warnings = new ArrayList<>();
             header.path("warnings").forEach(w -> warnings.add(w.asText()));
+            List<String> report = new ArrayList<>();
+            header.path("report").forEach(r -> report.add(r.asText()));
             Map<String, Double> timings = new LinkedHashMap<>();
             header.path("timings").fields().forEachRemaining(e -> timings.put(e.getKey(), e.getValue().asDouble()));
-            return new Conversion(body, header.path("mediaType").asText("text/turtle"), warnings,
+            return new Conversion(body, header.path("mediaType").asText("text/turtle"), warnings, report,
                     header.path("namespace").asText(""), header.path("parts").size(), header.path("seconds").asDouble(), timings);
         }
     }

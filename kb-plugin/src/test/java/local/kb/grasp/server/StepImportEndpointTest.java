@@ -256,6 +256,21 @@ class StepImportEndpointTest {
                 "PlanarParallelOnCylinderFromOutsideGrasp", new int[] {1, 0}), schunkMatches(cylinder));
     }
 
+    /**
+     * The report in the answer (X-Import-Report, exposed to the GUI's origin): the halves joined, 6 − 3 = 3
+     * faces; and a product named "(Unsaved)" labelled after the file's name the client sends.
+     */
+    @Test
+    void theAnswerReportsTheJoinedFacesAndTheFileNameLabelsAnUnnamedPart() throws Exception {
+        HttpResponse<String> r = importStep("unnamed-split-cylinder.step", "?file=" + ServerFixture.enc("nema17 rod.STEP"));
+        assertEquals(200, r.statusCode(), r.body());
+        String report = r.headers().firstValue("X-Import-Report").orElseThrow();
+        assertTrue(report.startsWith("[\"nema17 rod: 3 faces of the file lay on one surface with others and were joined"), report);
+        assertTrue(report.endsWith(": 3 faces\"]"), report);
+        assertTrue(r.headers().firstValue("Access-Control-Expose-Headers").orElse("").contains("X-Import-Report"));
+        assertTrue(r.body().contains("rdfs:label \"nema17 rod\""), "labelled after the file");
+    }
+
     @Test
     void assemblyOfTwoSolidsOneOfThemTwice() throws Exception {
         Map<String, String> objects = importAndUpload("assembly.step", "");
