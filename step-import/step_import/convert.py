@@ -300,6 +300,11 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
     return Result(document, out.media_type, namespace, summaries, warnings, report, assembly_iri, timings)
 
 
+# OntoBREP's analytic surface classes in words (singular, plural)
+WORDS = {"Plane": ("plane", "planes"), "CylindricalSurface": ("cylinder", "cylinders"), "ConicalSurface": ("cone", "cones"),
+         "SphericalSurface": ("sphere", "spheres"), "ToroidalSurface": ("torus", "tori")}
+
+
 def _report(label: str, stats: PartStats) -> list[str]:
     """What the conversion did to one part, in words (the GUI shows them after an upload)."""
     lines = []
@@ -310,8 +315,9 @@ def _report(label: str, stats: PartStats) -> list[str]:
                      f'(a cylinder written in halves is one face): {stats.faces} faces')
     if stats.recognised:
         n = stats.recognised
+        kinds = ", ".join(f"{k} {WORDS[kind][k != 1]}" for kind, k in sorted(stats.recognised_as.items(), key=lambda e: (-e[1], e[0])))
         lines.append(f'{label}: {n} face{"s" if n != 1 else ""} written as free-form (B-spline) surface{"s" if n != 1 else ""} '
-                     f'{"were" if n != 1 else "was"} recognised as plane, cylinder, cone, sphere or torus')
+                     f'{"were" if n != 1 else "was"} recognised as what {"they are" if n != 1 else "it is"}: {kinds}')
     return lines
 
 

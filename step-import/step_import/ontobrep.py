@@ -58,6 +58,7 @@ class PartStats:
     faces: int = 0
     by_surface: dict[str, int] = field(default_factory=dict)
     recognised: int = 0        # free-form faces written as analytic surfaces
+    recognised_as: dict[str, int] = field(default_factory=dict)  # of them, how many per analytic kind written
     merged_faces: int = 0      # faces of the file joined into others on the same surface (step_import.merging)
     triangles: int = 0
     untriangulated: list[str] = field(default_factory=list)
@@ -195,6 +196,7 @@ class PartWriter:
         self.stats.by_surface[info.kind] = self.stats.by_surface.get(info.kind, 0) + 1
         if info.recognised_from:
             self.stats.recognised += 1
+            self.stats.recognised_as[info.kind] = self.stats.recognised_as.get(info.kind, 0) + 1
         surface = self.out.local(self.counters.next(info.kind))
 
         outer = BRepTools.OuterWire_s(face)

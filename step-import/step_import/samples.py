@@ -196,6 +196,17 @@ def stepped_block() -> bytes:
     return write_step([("Stepped block", stepped_block_shape())])
 
 
+def bspline_block_shape():
+    """The block with hole and pocket (block_shape) with every face converted to a B-spline surface:
+    11 planes and the bore r 10 as B-splines. OpenCascade's bounded recognition refused the bore
+    (its parameter range pokes out of the B-spline's by rounding)."""
+    return BRepBuilderAPI_NurbsConvert(block_shape(), True).Shape()
+
+
+def bspline_block() -> bytes:
+    return write_step([("Block with hole and pocket", bspline_block_shape())])
+
+
 def plate_shape():
     """Plate [0,100]×[0,60]×[0,8] with 5 through holes along z: (20,15) r 4, (50,15) r 5,
     (80,15) r 6, (30,42) r 7, (70,42) r 8. Top and bottom faces: 1 outer and 5 inner wires."""
@@ -339,6 +350,7 @@ TEST_PARTS = {
     "block-metre.step": block_metre,
     "shaft.step": shaft,
     "bspline-cylinder.step": bspline_cylinder,
+    "bspline-block.step": bspline_block,
     "plate.step": plate,
     "split-cylinder.step": split_cylinder,
     "unnamed-split-cylinder.step": unnamed_split_cylinder,

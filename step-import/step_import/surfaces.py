@@ -21,6 +21,7 @@ from OCP.BRep import BRep_Tool
 from OCP.BRepAdaptor import BRepAdaptor_Surface
 from OCP.GeomAbs import GeomAbs_SurfaceType
 from OCP.GeomAdaptor import GeomAdaptor_Surface
+from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
 from OCP.GeomConvert import GeomConvert_SurfToAnaSurf
 from OCP.gp import gp_Ax3, gp_Pnt, gp_Vec
 from OCP.TopAbs import TopAbs_Orientation
@@ -116,20 +117,49 @@ def surface_of(face: TopoDS_Face) -> SurfaceInfo:
     if info is not None:
         return info
     kind = FREEFORM_KINDS.get(adaptor.GetType(), "OtherSurface")
-    # BRep_Tool.Surface_s(face) is the surface with the face's location applied (a copy if located)
-    converter = GeomConvert_SurfToAnaSurf(BRep_Tool.Surface_s(face))
-    try:
-        analytic = converter.ConvertToAnalytical(
-            RECOGNITION_TOLERANCE, adaptor.FirstUParameter(), adaptor.LastUParameter(),
-            adaptor.FirstVParameter(), adaptor.LastVParameter())
-    except Exception:  # noqa: BLE001 - OpenCascade's Standard_Failure: not recognisable, keep it free-form
-        analytic = None
+    analytic = _recognised(face, adaptor)
     if analytic is not None:
         info = _analytic(GeomAdaptor_Surface(analytic))
         if info is not None:
             info.recognised_from = kind
             return info
     return SurfaceInfo("FreeformSurface", freeform_kind=kind)
+
+
+def _recognised(face: TopoDS_Face, adaptor):
+    """The analytic surface a free-form face lies on within RECOGNITION_TOLERANCE, or None.
+
+    First over the face's own parameter range, clamped to the surface's domain: a face's range
+    often pokes out of it by rounding (a B-spline bore from 0 to 2π read as −3.6e-15 … 2π), and
+    OpenCascade then refuses the range. Else over the whole surface, checked on points of the
+    face's range: a patch that is a cylinder everywhere is one where the face is."""
+    # BRep_Tool.Surface_s(face) is the surface with the face's location applied (a copy if located)
+    surface = BRep_Tool.Surface_s(face)
+    su0, su1, sv0, sv1 = surface.Bounds()
+    u0, u1 = max(adaptor.FirstUParameter(), su0), min(adaptor.LastUParameter(), su1)
+    v0, v1 = max(adaptor.FirstVParameter(), sv0), min(adaptor.LastVParameter(), sv1)
+    for bounded in (True, False):
+        try:
+            converter = GeomConvert_SurfToAnaSurf(surface)
+            analytic = (converter.ConvertToAnalytical(RECOGNITION_TOLERANCE, u0, u1, v0, v1) if bounded
+                        else converter.ConvertToAnalytical(RECOGNITION_TOLERANCE))
+        except Exception:  # noqa: BLE001 - OpenCascade's Standard_Failure: not recognisable this way
+            analytic = None
+        if analytic is not None and (bounded or _within(surface, analytic, u0, u1, v0, v1)):
+            return analytic
+    return None
+
+
+def _within(surface, analytic, u0: float, u1: float, v0: float, v1: float, steps: int = 6) -> bool:
+    """Whether a grid of points of the surface over [u0,u1] × [v0,v1] lies on the analytic surface
+    within RECOGNITION_TOLERANCE."""
+    for i in range(steps + 1):
+        for j in range(steps + 1):
+            p = surface.Value(u0 + (u1 - u0) * i / steps, v0 + (v1 - v0) * j / steps)
+            projection = GeomAPI_ProjectPointOnSurf(p, analytic)
+            if projection.NbPoints() == 0 or projection.LowerDistance() > RECOGNITION_TOLERANCE:
+                return False
+    return True
 
 
 def convention_normal(info: SurfaceInfo, point: Vec) -> Vec | None:

@@ -38,7 +38,20 @@ def test_the_report_says_which_free_form_faces_were_recognised(converted):
     # the B-spline cylinder: its lateral face and both discs written as B-splines (samples.py)
     c = converted("bspline_cylinder")
     assert c.result.report == ["B-spline cylinder: 3 faces written as free-form (B-spline) surfaces were recognised "
-                               "as plane, cylinder, cone, sphere or torus"]
+                               "as what they are: 2 planes, 1 cylinder"]
+
+
+def test_a_block_written_in_b_splines_is_the_analytic_block(converted):
+    """Every face of the block with hole and pocket as a B-spline (samples.bspline_block): the same
+    faces as the analytic block, the bore of radius 10 inwards among them."""
+    analytic, splines = converted("block"), converted("bspline_block")
+    assert kinds(splines, only_part(splines)) == kinds(analytic, only_part(analytic)) == {"Plane": 11, "CylindricalSurface": 1}
+    g = splines.graph
+    [bore] = [f for f in g.faces(only_part(splines)) if g.kind(f) == "CylindricalSurface"]
+    assert g.number(g.surface(bore), CAD.radius) == pytest.approx(10, abs=1e-4)
+    assert g.forward(bore) is False
+    assert splines.result.report == ["Block with hole and pocket: 12 faces written as free-form (B-spline) surfaces were "
+                                     "recognised as what they are: 11 planes, 1 cylinder"]
 
 
 def test_coplanar_faces_join_and_faces_across_a_real_edge_stay_apart(converted):

@@ -197,6 +197,16 @@ class StepImportEndpointTest {
                 "CylindricalParallelFromInsideGrasp", new int[] {1, 0}), schunkMatches(block));
     }
 
+    /** The same block with every face written as a B-spline surface: recognised, the same conditions and matches. */
+    @Test
+    void theSameBlockWrittenInBSplines() throws Exception {
+        String block = importAndUpload("bspline-block.step", "").get("Block with hole and pocket");
+        annotate(block);
+        assertConditions(blockConditions(), conditions(block));
+        assertMatches(Map.of("PlanarParallelFromOutsideGrasp", new int[] {8, 0}, "PlanarParallelFromInsideGrasp", new int[] {1, 1},
+                "CylindricalParallelFromInsideGrasp", new int[] {1, 0}), schunkMatches(block));
+    }
+
     @Test
     void theSameBlockInInchesAndInMetres() throws Exception {
         for (String sample : List.of("block-inch.step", "block-metre.step")) {
