@@ -46,9 +46,7 @@ def main(argv: list[str] | None = None) -> int:
           f"in {time.perf_counter() - started:.1f} s", file=sys.stderr)
     for p in result.parts:
         kinds = ", ".join(f"{n} {k}" for k, n in sorted(p.stats.by_surface.items()))
-        notes = ([f"{p.stats.recognised} recognised from B-splines"] if p.stats.recognised else []) + \
-            ([f"{p.stats.merged_faces} faces of the file joined to others on the same surface"] if p.stats.merged_faces else [])
-        print(f"  {p.label} <{p.iri}>: {kinds}" + (f" ({'; '.join(notes)})" if notes else ""), file=sys.stderr)
+        print(f"  {p.label} <{p.iri}>: {kinds}", file=sys.stderr)
     for line in result.report:
         print(f"  {line}", file=sys.stderr)
     for w in result.warnings:

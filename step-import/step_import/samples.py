@@ -184,6 +184,19 @@ def unnamed_split_cylinder() -> bytes:
     return write_step([("(Unsaved)", split_cylinder_shape())])
 
 
+def block_with_split_bore_shape():
+    """A block [0,80]×[0,60]×[0,40] with a through bore r 15 along z about (40, 30), cut by a
+    cylinder in halves, so the file writes the bore as two 180° faces (and the top and bottom with
+    their holes whole). Merged: 7 faces, the bore one."""
+    halves = [BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(40, 30, -5), gp_Dir(0, 0, 1), gp_Dir(x, 0, 0)), 15, 50, math.pi).Shape()
+              for x in (1, -1)]
+    return _cut(_box(0, 0, 0, 80, 60, 40), _fuse(*halves))
+
+
+def block_with_split_bore() -> bytes:
+    return write_step([("Block with bore in halves", block_with_split_bore_shape())])
+
+
 def stepped_block_shape():
     """Two boxes fused: [0,20]×[0,20]×[0,10] and [20,40]×[0,20]×[0,20], a step up at x = 20.
     The bottoms and the fronts (y = 0) and backs (y = 20) lie in one plane each and become one
@@ -355,6 +368,7 @@ TEST_PARTS = {
     "split-cylinder.step": split_cylinder,
     "unnamed-split-cylinder.step": unnamed_split_cylinder,
     "stepped-block.step": stepped_block,
+    "block-with-split-bore.step": block_with_split_bore,
     "assembly.step": assembly,
     "wire-only.step": wire_only,
     "repeated-names.step": repeated_names,

@@ -54,6 +54,20 @@ def test_a_block_written_in_b_splines_is_the_analytic_block(converted):
                                      "recognised as what they are: 11 planes, 1 cylinder"]
 
 
+def test_a_bore_written_in_halves_is_one_bore(converted):
+    c = converted("block_with_split_bore")
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.GeomAbs import GeomAbs_SurfaceType
+    written = [BRepAdaptor_Surface(f).GetType() for f in occ_reference.faces(occ_reference.read_shape(c.step))]
+    assert written.count(GeomAbs_SurfaceType.GeomAbs_Cylinder) == 2  # the file's two halves
+    g = c.graph
+    part = only_part(c)
+    assert kinds(c, part) == {"Plane": 6, "CylindricalSurface": 1}
+    [bore] = [f for f in g.faces(part) if g.kind(f) == "CylindricalSurface"]
+    assert g.forward(bore) is False  # inwards: a bore
+    assert g.area(bore) == pytest.approx(2 * PI * 15 * 40, rel=1e-3)
+
+
 def test_coplanar_faces_join_and_faces_across_a_real_edge_stay_apart(converted):
     c = converted("stepped_block")
     assert len(list(occ_reference.faces(occ_reference.read_shape(c.step)))) == 11

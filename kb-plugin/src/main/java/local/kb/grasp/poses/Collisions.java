@@ -5,8 +5,9 @@ import java.util.List;
 /**
  * The staged collision check of one candidate pose against the part and the table, cheap
  * stages first (issue 9 §2): 1. each finger at the pre-grasp opening; 2. the fingers closing
- * onto the faces (pads touching the contact faces is allowed: touching is no overlap, see
- * {@link Separation}) and the rigid links at the grasp, with full containment caught; 3. every
+ * onto the faces, up to {@link #CONTACT_SAG} short of the grasp (pads touching the contact faces
+ * is allowed: touching is no overlap, see {@link Separation}), and the rigid links at the grasp,
+ * with full containment caught; 3. every
  * link swept along the approach from the pre-grasp pose. Swept links are tested exactly: a
  * triangle moving along a line sweeps a convex prism.
  */
@@ -26,6 +27,15 @@ final class Collisions {
 
     /** A collision: {@code link} hits {@code obstacle} ("part" or "table"). */
     record Hit(Stage stage, String link, String obstacle) {}
+
+    /**
+     * How far (mm) short of the grasp the closing fingers are checked: the jaw opening is solved so
+     * that the pads touch the exact surface, and a curved face's mesh lies inside it by its chords'
+     * sag (0.02 mm for a bore of r 15 meshed at 0.1 rad, at most the mesh's linear deflection), as do
+     * the edges of the faces around it (the hole in a bored block's top): a pad that touches the
+     * surface dips into them by as much. No collision: the grasp itself.
+     */
+    static final double CONTACT_SAG = 0.1;
 
     private final PartModel part;
     private final List<GripperModel.Link> links;
@@ -55,7 +65,8 @@ final class Collisions {
             String obstacle;
             if (link.joint() != null && q != qPre) {
                 double[] start = pose.then(link.at(qPre)).points(link.mesh().triangles());
-                double[] sweep = pose.direction(Vec.scale(link.joint().axis(), q - qPre));
+                double travel = Math.abs(q - qPre);
+                double[] sweep = pose.direction(Vec.scale(link.joint().axis(), (q - qPre) * Math.max(0, travel - CONTACT_SAG) / travel));
                 obstacle = obstacle(start, sweep);
             } else {
                 obstacle = obstacle(atGrasp.points(link.mesh().triangles()), null);

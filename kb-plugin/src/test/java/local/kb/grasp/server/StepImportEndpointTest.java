@@ -267,6 +267,31 @@ class StepImportEndpointTest {
     }
 
     /**
+     * A block 80 × 60 × 40 with a bore r 15 through it that the file writes as two 180° faces:
+     * imported, the bore is one face, one inward cylindrical condition, and the Schunk's pins in it
+     * (a bore 40 mm deep for pins 20 mm long) are executable, with collision-free poses.
+     */
+    @Test
+    void theWholeBoreOfAFileThatSplitsItTakesThePins() throws Exception {
+        String block = importAndUpload("block-with-split-bore.step", "").get("Block with bore in halves");
+        annotate(block);
+        assertEquals(1, conditions(block).stream().filter(c -> c.kind().equals("CylindricalFaceInwards")).count());
+        HttpResponse<String> planned = f.post("/repositories/kb/statements?infer=false", "application/sparql-update",
+                local.kb.grasp.planning.GraspPlanner.planUpdate(FILES, block, SCHUNK), "application/json");
+        assertEquals(204, planned.statusCode(), planned.body());
+        boolean pins = false;
+        for (BindingSet b : select(SparqlFiles.appendValues(FILES.read("planning/modes.rq"), "(?object ?gripper)",
+                List.of("(<" + block + "> <" + SCHUNK + ">)")))) {
+            if (b.getValue("capability").stringValue().contains("CylindricalParallelFromInsideGrasp")) {
+                assertEquals("true", b.getValue("isExecutable").stringValue(), String.valueOf(b.getValue("reason")));
+                assertTrue(Integer.parseInt(b.getValue("poseCount").stringValue()) > 0);
+                pins = true;
+            }
+        }
+        assertTrue(pins, "a pin grasp in the bore");
+    }
+
+    /**
      * The report in the answer (X-Import-Report, exposed to the GUI's origin): the halves joined, 6 − 3 = 3
      * faces; and a product named "(Unsaved)" labelled after the file's name the client sends.
      */
