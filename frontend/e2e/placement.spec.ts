@@ -115,6 +115,27 @@ test('the part rests on its most stable face; another placement is planned and d
   // a reload shows the stored choice
   await page.reload();
   await expect(page.getByRole('combobox', { name: 'Rests on' })).toHaveValue(iriOf(3));
+
+  // "Place on this face": a face clicked in the view (the part stands on Face 1, so any face seen from
+  // above is another) offers the placement that rests the part on it, and choosing it stores it
+  await rendered(page);
+  const view = (await page.locator('app-part-viewer canvas').boundingBox())!;
+  const at = { x: view.x + view.width * 0.5, y: view.y + view.height * 0.4 };
+  await page.mouse.move(at.x, at.y);
+  await expect(page.locator('.hover-name strong')).toHaveText(/^Face \d$/);
+  const hovered = (await page.locator('.hover-name strong').textContent())!;
+  const rank = [1, 2, 3, 4, 5, 6].find((r) => faceOf(r) === box.face(Number(hovered.replace('Face ', ''))))!;
+  expect(rank).not.toBe(3);
+  await page.mouse.click(at.x, at.y);
+  const offer = page.getByTestId('place-on-face-button');
+  await expect(offer).toHaveText(`Place on ${hovered}`);
+  await page.screenshot({ path: `${shots}/31-planner-place-on-face.png` });
+  await expectAccessible(page, 'the Grasp Planner offering to rest the part on a clicked face');
+  await offer.click();
+  await expect(page.getByRole('combobox', { name: 'Rests on' })).toHaveValue(iriOf(rank));
+  await expect(page.getByTestId('place-on-face')).toHaveCount(0);
+  await expect.poll(async () => (await select(`PREFIX grasp: <http://kb.local/rest/kb/bd-thesis-dev.owl#>
+    SELECT ?p WHERE { <${box.iri}> grasp:chosenPlacement ?p }`)).map((r) => r['p'])).toEqual([iriOf(rank)]);
   expect(errors).toEqual([]);
   await deletePart(box.iri);
 });

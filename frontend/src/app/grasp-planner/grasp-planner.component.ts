@@ -4,7 +4,7 @@ import { Router, RouterLink } from '@angular/router';
 import { Group, Mesh, Object3D } from 'three';
 import { BrepObject } from '../brep/brep-owl-loader';
 import { BrepService } from '../brep/brep.service';
-import { FaceHighlight, LegendEntry, PartViewerComponent } from '../part-viewer/part-viewer.component';
+import { FaceHighlight, FacePick, LegendEntry, PartViewerComponent } from '../part-viewer/part-viewer.component';
 import { Material, PartMaterial, densityText, materialOption } from '../parts/materials';
 import { MaterialsService } from '../parts/materials.service';
 import { PartSummary, PartsService } from '../parts/parts.service';
@@ -14,7 +14,7 @@ import { localName } from '../sparql/sparql-text';
 import { GraspPlannerService, GripperLinks, GripperSummary } from './grasp-planner.service';
 import { GraspPoseComponent } from './grasp-pose.component';
 import { GHOST_COLOR, GraspScene, TABLE_COLOR, putTableUnder, restOn, tableUnder } from './grasp-scene';
-import { RestingPlacement, currentPlacement, placementOption, restingText } from './placements';
+import { RestingPlacement, currentPlacement, placementOnFace, placementOption, restingText } from './placements';
 import { Capability, GraspMode, GripperInfo, rangeText, statusLine } from './planning';
 import { linkName, mainCause } from './pose-words';
 import {
@@ -105,6 +105,8 @@ export class GraspPlannerComponent {
   protected readonly materials = signal<Material[]>([]);
   protected readonly material = signal<PartMaterial | null>(null);
   protected readonly materialShown = computed(() => this.materials().find((m) => m.iri === this.material()?.material));
+  /** a face of the part clicked in the view, and the placement that rests the part on it (none: it cannot rest on it) */
+  protected readonly clickedFace = signal<{ face: string; name: string; placement?: RestingPlacement } | null>(null);
   /** a change of the part's facts under way (the store's update, then reading it back) */
   protected readonly changing = signal<'placement' | 'material' | null>(null);
   protected readonly factsError = signal<unknown>(null);
@@ -508,6 +510,12 @@ export class GraspPlannerComponent {
     }
   }
 
+  /** A face of the part clicked in the view: offer to rest the part on it ("Place on Face 4"). Gripper links are no faces to rest on. */
+  protected faceClicked(pick: FacePick): void {
+    if (pick.object.objectIri !== this.id() || !this.placements().length) return;
+    this.clickedFace.set({ face: pick.face.iri, name: faceLabel([pick.face.iri]), placement: placementOnFace(this.placements(), pick.face.iri) });
+  }
+
   /**
    * "Rests on": planning/choose-placement.ru, which drops the part's plans (made for the old
    * placement); the part is drawn on its new face and planned again with the gripper shown.
@@ -515,6 +523,7 @@ export class GraspPlannerComponent {
   protected async choosePlacement(placementIri: string): Promise<void> {
     const partIri = this.id();
     if (!placementIri || placementIri === this.placement()?.iri || this.factsLocked()) return;
+    this.clickedFace.set(null);
     if (!(await this.changeFact('placement', async () => {
       await this.planner.choosePlacement(partIri, placementIri);
       const placements = await this.planner.placements(partIri);

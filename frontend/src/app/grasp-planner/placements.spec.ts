@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Binding } from '../sparql/sparql-text';
-import { currentPlacement, parsePlacements, placementOption, restingText, stabilityText, supportText } from './placements';
+import { currentPlacement, parsePlacements, placementOnFace, placementOption, restingText, stabilityText, supportText } from './placements';
 
 const NS = 'http://kb.local/rest/kb/cad/e2e-box.owl#';
 const BOX = 'http://kb.local/rest/kb/bd-thesis-dev.owl#Box';
@@ -24,6 +24,19 @@ const ON_FACE3 = [0, 0, -1, 0, 0, 1, 0, 0, 1, 0, 0, 0];
 const AS_DRAWN = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0];
 
 describe('resting placements', () => {
+  it('"Place on this face": the clicked face\'s placement, the face alone before it with others; none it cannot rest on', () => {
+    const list = parsePlacements([
+      row(1, 0.3, true, 'Face3', ON_FACE3),
+      row(2, 0.2, false, 'Face1', AS_DRAWN), row(2, 0.2, false, 'Face2', AS_DRAWN),
+      row(3, 0.1, false, 'Face2', AS_DRAWN),
+    ]);
+    expect(placementOnFace(list, NS + 'Face3')?.rank).toBe(1);
+    // Face 2 alone (rank 3) before Face 1 + Face 2 (rank 2): the operator clicked that one face
+    expect(placementOnFace(list, NS + 'Face2')?.rank).toBe(3);
+    expect(placementOnFace(list, NS + 'Face1')?.rank).toBe(2);
+    expect(placementOnFace(list, NS + 'Face9')).toBeUndefined();
+  });
+
   it('reads placements.rq (one row per support face) in rank order, with the matrix and every face', () => {
     const list = parsePlacements([
       row(3, 0.1363, false, 'Face1', AS_DRAWN),

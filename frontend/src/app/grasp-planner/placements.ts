@@ -72,3 +72,13 @@ export function restingText(placementIri: string | undefined, placements: readon
   const p = placements.find((x) => x.iri === placementIri);
   return p ? `resting on ${supportText(p)}` : `resting as ${localName(placementIri)}`;
 }
+
+/**
+ * The placement that rests the part on a face the operator clicked ("Place on this face"): the
+ * most stable one with that face on the table, the face alone before it with others (a part on
+ * two coplanar faces). Undefined: the part cannot come to rest on it (it would tip over).
+ */
+export function placementOnFace(placements: readonly RestingPlacement[], faceIri: string): RestingPlacement | undefined {
+  const on = placements.filter((p) => p.faces.includes(faceIri));
+  return on.find((p) => p.faces.length === 1) ?? on[0];
+}
