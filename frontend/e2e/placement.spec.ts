@@ -100,10 +100,11 @@ test('the part rests on its most stable face; another placement is planned and d
   await card.getByTestId('save-grasp').click();
   await expect(card.getByTestId('saved-notice')).toBeVisible();
   await expect(card.getByTestId('planned-placement')).toHaveText('Planned resting on Face 1');
-  // (selected-grasp.rq, not the robot's grasps.rq: that one exceeds the store's time limit once a part has placements)
-  const saved = await select(`${sparql('planning/selected-grasp.rq')}\nVALUES (?object ?gripper) { (<${box.iri}> <${SCHUNK}>) }\n`);
-  expect(saved).toHaveLength(1);
-  expect(saved[0]['mode']).toContain('_Face3-Face4_');
+  // the robot's query: the saved grasp first, with the placement it was planned for
+  const grasps = await select(`${sparql('planning/grasps.rq')}\nVALUES (?object ?gripper) { (<${box.iri}> <${SCHUNK}>) }\n`);
+  expect(grasps[0]['selected']).toBe('true');
+  expect(grasps[0]['mode']).toContain('_Face3-Face4_');
+  expect(grasps[0]['placement']).toBe(iriOf(3));
   await page.screenshot({ path: `${shots}/30-planner-placement.png` });
   await expectAccessible(page, 'the Grasp Planner planned for the chosen placement, with a saved grasp');
 
