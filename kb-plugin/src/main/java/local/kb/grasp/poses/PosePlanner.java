@@ -733,6 +733,11 @@ public final class PosePlanner {
         @Override
         String tooLittleContact(int count, double best) {
             GraspLimits limits = gripper.limits;
+            if (best <= 1e-9) {
+                // "at most 0 mm²" says nothing an operator can use: say that they do not reach
+                return String.format(Locale.ROOT, "the pads reach the faces nowhere with the finger tips %s mm above the table "
+                        + "(%d candidate poses)", GripHold.number(limits.tableClearance()), count);
+            }
             return String.format(Locale.ROOT, "the pads touch the faces too little: at most %s mm\u00b2 with the finger tips "
                     + "%s mm above the table, at least %s mm\u00b2 (and %s mm along and across) needed "
                     + "(%d candidate poses)", round(best), GripHold.number(limits.tableClearance()),

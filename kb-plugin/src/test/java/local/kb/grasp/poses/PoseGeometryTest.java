@@ -233,6 +233,26 @@ class PoseGeometryTest {
         assertTrue(pads, "the flat pads hold the cylinder");
     }
 
+    /**
+     * GraspDevObj's x = 0 side (Face 3) with the window's wall x = 30 (Face 8) is a valid outside pair
+     * 30 mm apart, but a finger would have to go into the window (20 × 20 mm; a finger is 40 mm wide):
+     * no pose touches, and the reason says that the pads reach the faces nowhere, not "at most 0 mm²".
+     */
+    @org.junit.jupiter.api.Test
+    void aPairNoPadReachesSaysSo() {
+        String ns = "http://kb.local/rest/kb/cad/grasp-dev-obj.owl#";
+        boolean seen = false;
+        for (BindingSet b : kb.forPair("planning/modes.rq", PlanningStore.GRASP + "GraspDevObj", PlanningStore.SCHUNK)) {
+            if (b.getValue("faces").stringValue().equals(ns + "Face3 " + ns + "Face8")) {
+                assertFalse(((Literal) b.getValue("isExecutable")).booleanValue());
+                String reason = b.getValue("reason").stringValue();
+                assertTrue(reason.startsWith("the pads reach the faces nowhere with the finger tips 1 mm above the table ("), reason);
+                seen = true;
+            }
+        }
+        assertTrue(seen, "the Face 3 + Face 8 pair");
+    }
+
     private static String pathCollision(Pose p, Map<String, double[]> axes, List<double[][]> part, double table) {
         int closingSteps = (int) Math.ceil(Math.abs(p.pre() - p.jaw()) / 0.5);
         for (int i = 0; i <= closingSteps; i++) {
