@@ -23,17 +23,7 @@ public final class PlacementValue implements Function {
         if (args.length < 2 || args.length > 4 || !(args[0] instanceof Literal list) || !(args[1] instanceof Literal name)) {
             throw new FaceFunction.NoValue(getURI() + ": expects a placement list, a field name and up to two indexes");
         }
-        int[] index = new int[args.length - 2];
-        for (int i = 0; i < index.length; i++) {
-            if (!(args[2 + i] instanceof Literal n)) {
-                throw new FaceFunction.NoValue(getURI() + ": index " + (i + 1) + " must be a number");
-            }
-            try {
-                index[i] = n.intValue();
-            } catch (NumberFormatException e) {
-                throw new FaceFunction.NoValue(getURI() + ": index " + (i + 1) + " must be an integer, not " + n);
-            }
-        }
+        int[] index = PlanValue.indexes(getURI(), args);
         Object value;
         try {
             value = PlacementList.parse(list.getLabel()).value(name.getLabel(), index);

@@ -23,17 +23,7 @@ public final class PlanValue implements Function {
         if (args.length < 2 || !(args[0] instanceof Literal plan) || !(args[1] instanceof Literal name)) {
             throw new FaceFunction.NoValue(getURI() + ": expects a plan, a field name and up to three indexes");
         }
-        int[] index = new int[args.length - 2];
-        for (int i = 0; i < index.length; i++) {
-            if (!(args[2 + i] instanceof Literal n)) {
-                throw new FaceFunction.NoValue(getURI() + ": index " + (i + 1) + " must be a number");
-            }
-            try {
-                index[i] = n.intValue();
-            } catch (NumberFormatException e) {
-                throw new FaceFunction.NoValue(getURI() + ": index " + (i + 1) + " must be an integer, not " + n);
-            }
-        }
+        int[] index = PlanValue.indexes(getURI(), args);
         Object value;
         try {
             value = ModePlan.parse(plan.getLabel()).value(name.getLabel(), index);
@@ -44,6 +34,22 @@ public final class PlanValue implements Function {
             throw new FaceFunction.NoValue(getURI() + ": no " + name.getLabel());
         }
         return toValue(vf, value);
+    }
+
+    /** The integer indexes after a packed value's first two arguments (the list, the field name). */
+    static int[] indexes(String uri, Value[] args) {
+        int[] index = new int[args.length - 2];
+        for (int i = 0; i < index.length; i++) {
+            if (!(args[2 + i] instanceof Literal n)) {
+                throw new FaceFunction.NoValue(uri + ": index " + (i + 1) + " must be a number");
+            }
+            try {
+                index[i] = n.intValue();
+            } catch (NumberFormatException e) {
+                throw new FaceFunction.NoValue(uri + ": index " + (i + 1) + " must be an integer, not " + n);
+            }
+        }
+        return index;
     }
 
     /** A plan's or placement list's field as an RDF value: boolean, integer, double, IRI or string. */

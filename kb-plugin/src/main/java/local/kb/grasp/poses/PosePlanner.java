@@ -801,6 +801,26 @@ public final class PosePlanner {
 
     // ------------------------------------------------------------------ along a cylinder's axis
 
+    /** The face's cylinder, with the axis and position a shaft or bore grasp needs. */
+    private static Surface.Cylinder cylinderOf(FaceGeometry face) {
+        if (!(face.surface() instanceof Surface.Cylinder cyl) || cyl.axis() == null || cyl.position() == null) {
+            throw new PlanningException("face " + face.name() + " is not on a cylinder with an axis");
+        }
+        return cyl;
+    }
+
+    /** {from, to}: where the face's mesh lies along the axis through {@code p0} along the unit {@code u}. */
+    private static double[] axialExtent(FaceGeometry face, double[] p0, double[] u) {
+        double[] tri = face.triangleArray();
+        double t0 = Double.POSITIVE_INFINITY, t1 = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < tri.length; i += 3) {
+            double t = Vec.dot(Vec.sub(Vec.at(tri, i), p0), u);
+            t0 = Math.min(t0, t);
+            t1 = Math.max(t1, t);
+        }
+        return new double[] {t0, t1};
+    }
+
     private final class AlongAxis extends Kind {
         private final List<GripperModel.Pad> pads;
         /** Pins in a bore (pads convex cylinders pressing outwards), else a V-notch on a shaft. */
@@ -817,21 +837,14 @@ public final class PosePlanner {
         @Override
         void sample() {
             FaceGeometry face = condition.faces().get(0);
-            if (!(face.surface() instanceof Surface.Cylinder cyl) || cyl.axis() == null || cyl.position() == null) {
-                throw new PlanningException("face " + face.name() + " is not on a cylinder with an axis");
-            }
+            Surface.Cylinder cyl = cylinderOf(face);
             joint = fingerJoint(pads);
             double[] u = Vec.unit(v(cyl.axis()));
             double[] p0 = v(cyl.position());
             double r = cyl.radius();
-            double[] tri = face.triangleArray();
-            t0 = Double.POSITIVE_INFINITY;
-            t1 = Double.NEGATIVE_INFINITY;
-            for (int i = 0; i < tri.length; i += 3) {
-                double t = Vec.dot(Vec.sub(Vec.at(tri, i), p0), u);
-                t0 = Math.min(t0, t);
-                t1 = Math.max(t1, t);
-            }
+            double[] extent = axialExtent(face, p0, u);
+            t0 = extent[0];
+            t1 = extent[1];
             GripperModel.Pad left = pads.get(0), right = pads.get(1);
             double[] a = gripper.approachAxis;
             double[] c = orthogonalTo(a, left.link().joint().axis());
@@ -1067,21 +1080,14 @@ public final class PosePlanner {
         @Override
         void sample() {
             FaceGeometry face = condition.faces().get(0);
-            if (!(face.surface() instanceof Surface.Cylinder cyl) || cyl.axis() == null || cyl.position() == null) {
-                throw new PlanningException("face " + face.name() + " is not on a cylinder with an axis");
-            }
+            Surface.Cylinder cyl = cylinderOf(face);
             joint = fingerJoint(pads);
             u = Vec.unit(v(cyl.axis()));
             p0 = v(cyl.position());
             r = cyl.radius();
-            double[] tri = face.triangleArray();
-            t0 = Double.POSITIVE_INFINITY;
-            t1 = Double.NEGATIVE_INFINITY;
-            for (int i = 0; i < tri.length; i += 3) {
-                double t = Vec.dot(Vec.sub(Vec.at(tri, i), p0), u);
-                t0 = Math.min(t0, t);
-                t1 = Math.max(t1, t);
-            }
+            double[] extent = axialExtent(face, p0, u);
+            t0 = extent[0];
+            t1 = extent[1];
             GripperModel.Pad left = pads.get(0), right = pads.get(1);
             double[] c = left.link().placement().direction(v(left.faces().get(0).outwardNormal()));
             double[] cl = left.centroid(), cr = right.centroid();
