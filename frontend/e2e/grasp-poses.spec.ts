@@ -4,7 +4,7 @@
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { camera, gripperStats, snapshotCanvas, unchangedPixels } from './pixels';
-import { SCHUNK, VACUUM, addBox, addDemoCopy, annotate, boxFaces, deletePart, planned, setNoGrasp } from './store';
+import { SCHUNK, VACUUM, addBox, addDemoCopy, addPrism, annotate, boxFaces, deletePart, planned, setNoGrasp } from './store';
 import { rendered } from './view';
 
 const base = () => process.env['E2E_BASE_URL']!;
@@ -41,7 +41,14 @@ test('grasp poses: the gripper on the part at its pose, the next pose, save, rel
   // rank, score and terms in words; the jaw closes on the 50 mm pair and stands 10 mm off each face before the grasp
   await expect(card.getByTestId('pose-rank')).toHaveText(/^1 of \d+$/);
   await expect(card.getByTestId('pose-score')).toContainText(/^0\.\d+|^1 /);
-  await expect(card).toContainText('50 mm at the grasp, 70 mm before it');
+  // one number per thing: the match's feasibility in the card is the list's
+  const listed = (await yPair.locator('.score').textContent())!.trim();
+  expect(listed).toMatch(/^(0\.\d\d|1\.00)$/);
+  await expect(card.getByTestId('feasibility')).toHaveText(`${listed} (the match's, as in the list)`);
+  // the pre-grasp opening in words: wider than the grasp's, so that the fingers pass the part
+  await expect(card.getByTestId('pre-grasp-opening')).toHaveText('70 mm while approaching (the pre-grasp opening: wider, '
+    + 'so that the fingers pass the part before they close on it)');
+  await expect(card).toContainText('50 mm at the grasp, 70 mm while approaching');
   await expect(card).toContainText('40 mm from above');
   for (const term of ['Pad contact area', 'Approach clearance', 'Jaw centre to centre of mass', 'Jaw to its nearer limit', 'Approach angle']) {
     await expect(card.getByText(term)).toBeVisible();
@@ -130,6 +137,9 @@ test('a valid match that is not executable says why in words, with the colliding
   await expect(why).toContainText(/✗ Not executable\. None of the \d+ candidate poses is free of collisions:/);
   await expect(why.locator('.cause').first()).toHaveText(/^the left finger hits the part at the grasp: \d+ poses, e\.g\. approaching from above$/);
   await expect(card.getByTestId('pose-reason')).toContainText(/finger in magenta\)\.$/);
+  // the pose drawn is not executable: no score to compare with executable poses, no rank among them
+  await expect(card.getByTestId('pose-score')).toHaveText('none: not executable (the pose that came closest, shown to say why)');
+  await expect(card.getByTestId('pose-rank')).toHaveCount(0);
   await expect(card.getByTestId('save-grasp')).toBeDisabled();
   await expect(page.locator('app-part-viewer .legend')).toContainText('colliding link (left finger)');
   await settled(page);
@@ -163,52 +173,58 @@ test('a noGrasp change drops the plan; the planner plans the part again; "Plan a
 });
 
 test('planning again that fails keeps the stored plan and the saved grasp on screen; no planning without a valid match', async ({ page }) => {
-  // issue 20 §3. The store's answer to this one plan.ru is the 503 the server gives an update that runs
-  // out of time (ErrorResponses.forUpdate: rolled back, nothing changed); everything else is the real store
-  const cube = await addBox('E2EPlanFails', 'E2E plan fails', [50, 50, 50]);
-  await annotate(cube.iri);
-  await page.goto(planner(cube.iri));
+  // A 16-sided prism (8 pairs of parallel sides) takes the planner a few seconds; "Plan again" is then
+  // sent with the protocol's own `timeout=1`, so the real server runs the update, gives up after a
+  // second, rolls it back and answers 503, as it does to any update over QUERY_TIMEOUT_SECONDS
+  const prism = await addPrism('E2EPlanFails', 'E2E plan fails', 16, 40, 30);
+  await annotate(prism.iri);
+  await page.goto(planner(prism.iri));
   const status = page.getByTestId('plan-status');
-  await expect(status).toHaveText('2 of 3 valid matches executable: collision-free poses found, ranked first', { timeout: 120_000 });
+  await expect(status).toHaveText(/^\d+ of \d+ valid matches executable: collision-free poses found, ranked first$/, { timeout: 120_000 });
+  const before = (await status.textContent())!;
   const card = page.getByTestId('grasp');
   await card.getByTestId('save-grasp').click();
   await expect(card.getByTestId('saved-notice')).toBeVisible();
-  const saved = (await planned('grasps.rq', cube.iri))[0]['pose'];
+  const saved = (await planned('grasps.rq', prism.iri))[0]['pose'];
   await settled(page);
 
+  const answers: number[] = [];
   await page.route('**/repositories/kb/statements', async (route) => {
     if (route.request().method() === 'POST' && /graspPlan/.test(route.request().postData() ?? '')) {
-      await new Promise((r) => setTimeout(r, 2500));
-      await route.fulfill({ status: 503, contentType: 'text/plain',
-        body: 'the update exceeded the time limit of 30 s and was rolled back: nothing was changed' });
+      const url = new URL(route.request().url());
+      url.searchParams.set('timeout', '1');
+      const response = await route.fetch({ url: url.href });
+      answers.push(response.status());
+      await route.fulfill({ response });
     } else {
       await route.continue();
     }
   });
   await page.getByTestId('replan').click();
   // while it runs: the time it has taken so far, not a guess ("a few seconds")
-  await expect(page.getByTestId('planning-time')).toHaveText(/^[12] s$/);
+  await expect(page.getByTestId('planning-time')).toHaveText(/^\d+ s$/);
   const error = page.getByTestId('plan-error');
   await expect(error).toContainText('Planning again failed, so nothing was changed: the poses planned before are shown.');
-  await expect(error).toContainText('rolled back: nothing was changed');
+  await expect(error).toContainText('exceeded the time limit of 1 s and was rolled back: nothing was changed');
+  expect(answers).toEqual([503]);
   // a store at work, not a wrong address: no advice to change the store URL
   await expect(error).not.toContainText('Settings');
   // what was shown stays: the plan, the pose, the saved grasp, the gripper drawn
-  await expect(status).toHaveText('2 of 3 valid matches executable: collision-free poses found, ranked first');
+  await expect(status).toHaveText(before);
   await expect(card.getByTestId('pose-position')).toHaveText(/^Pose 1 of \d+$/);
   await expect(card.getByTestId('saved-notice')).toBeVisible();
   await expect(card).not.toContainText('not planned yet');
   await settled(page);
   expect((await gripperStats(page)).finger).toBeGreaterThan(200);
   // and the store still has it
-  expect((await planned('grasps.rq', cube.iri))[0]).toMatchObject({ pose: saved, selected: 'true' });
+  expect((await planned('grasps.rq', prism.iri))[0]).toMatchObject({ pose: saved, selected: 'true' });
 
   // the retry, the store answering again
   await page.unroute('**/repositories/kb/statements');
   await page.getByTestId('plan-retry').click();
   await expect(error).toHaveCount(0, { timeout: 120_000 });
-  await expect(status).toHaveText('2 of 3 valid matches executable: collision-free poses found, ranked first');
-  await deletePart(cube.iri);
+  await expect(status).toHaveText(before);
+  await deletePart(prism.iri);
 
   // a 10 mm cube with the suction cup (its faces of 100 mm² are smaller than the cup's 707 mm²): no valid
   // match, so no plan.ru is sent and nothing is stored for the pair

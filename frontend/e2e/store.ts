@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { boxTurtle } from './parts';
+import { boxTurtle, prismTurtle } from './parts';
 
 const base = () => process.env['E2E_BASE_URL']!;
 const here = dirname(fileURLToPath(import.meta.url));
@@ -28,6 +28,14 @@ export interface Box {
 export async function addBox(name: string, label = `E2E ${name}`, size: [number, number, number] = [30, 20, 10]): Promise<Box> {
   await deletePart(G + name);
   await post('/statements', boxTurtle(name, label, size), 'text/turtle');
+  const ns = `http://kb.local/rest/kb/cad/e2e-${name.toLowerCase()}.owl#`;
+  return { iri: G + name, label, face: (n) => `${ns}Face${n}` };
+}
+
+/** A regular prism `grasp:<name>` (parts.ts's prismTurtle: Face1 bottom, Face2 top, Face3… the sides). */
+export async function addPrism(name: string, label: string, sides: number, radius: number, height: number): Promise<Box> {
+  await deletePart(G + name);
+  await post('/statements', prismTurtle(name, label, sides, radius, height), 'text/turtle');
   const ns = `http://kb.local/rest/kb/cad/e2e-${name.toLowerCase()}.owl#`;
   return { iri: G + name, label, face: (n) => `${ns}Face${n}` };
 }

@@ -65,6 +65,19 @@ export class GraspPoseComponent {
   protected readonly isSaved = computed(() => !!this.pose() && this.saved()?.pose === this.pose()!.iri);
   protected readonly savedElsewhere = computed(() => !!this.saved() && !this.isSaved());
   protected readonly canSave = computed(() => !!this.pose()?.collisionFree && !this.outOfReach() && !!this.plan()?.executable && !this.busy());
+  /**
+   * Whether the pose shown is one the robot can carry out. A mode that is not executable shows
+   * the pose that came closest, to say why; its score is not comparable with the scores of
+   * executable poses (those rank first whatever their score), so the card gives none.
+   */
+  protected readonly poseExecutable = computed(() => !!this.plan()?.executable && !!this.pose()?.collisionFree && !this.outOfReach());
+  /** The pre-grasp opening in words: which way it differs from the grasp's opening, and why. */
+  protected readonly preGraspWords = computed(() => /FromInside/.test(this.mode().capabilityClass)
+    ? 'the pre-grasp opening: narrower, so that the fingers enter between the faces before they open against them'
+    : 'the pre-grasp opening: wider, so that the fingers pass the part before they close on it');
+  /** A reason that names the pre-grasp opening: the card explains the term beside it. */
+  protected readonly reasonsNamePreGrasp = computed(() => !!this.plan()?.reasons.some((r) => /pre-grasp opening/.test(r))
+    || /pre-grasp opening/.test(this.pose()?.reason ?? ''));
   protected readonly termRows = computed(() => this.terms().map((t) => ({ name: t.name, ...termText(t.name, t.value, this.mode().capabilityClass) })));
   protected readonly what = computed(() => `${humanize(localName(this.mode().conditionClass))}: ${faceLabel(this.mode().faces)}`);
 
