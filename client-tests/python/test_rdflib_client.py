@@ -95,3 +95,14 @@ def test_dataset_parameters_select_graphs(loaded):
     assert objects("&default-graph-uri=" + urllib.parse.quote("http://d.example/g2")) == {"two"}
     status, _, body = http("GET", loaded + "?query=" + q + "&default-graph-uri=relative")
     assert status == 400, body
+
+
+def test_dataset_contexts_lists_every_named_graph(loaded):
+    # rdflib's Dataset.contexts() asks `SELECT ?name WHERE { GRAPH ?name {} }`: one row per named graph
+    # (SPARQL 1.1 §18.6). The server of these tests loads no ontologies; `loaded` made these three graphs,
+    # and rdflib adds its own name for the default graph.
+    store = SPARQLUpdateStore(query_endpoint=loaded, update_endpoint=loaded + "/statements")
+    ds = rdflib.Dataset(store=store)
+    names = {str(c.identifier) if hasattr(c, "identifier") else str(c) for c in ds.contexts()}
+    assert names == {TERMS_GRAPH, "http://d.example/g1", "http://d.example/g2", str(rdflib.graph.DATASET_DEFAULT_GRAPH_ID)}
+    store.close()

@@ -1,6 +1,7 @@
 package local.kb.grasp.server;
 
 import com.sun.net.httpserver.HttpExchange;
+import org.eclipse.rdf4j.model.Resource;
 import org.eclipse.rdf4j.model.Value;
 import org.eclipse.rdf4j.query.BooleanQuery;
 import org.eclipse.rdf4j.query.Dataset;
@@ -19,6 +20,7 @@ import org.eclipse.rdf4j.repository.RepositoryConnection;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
+import java.util.List;
 import java.util.Map;
 import java.util.logging.Level;
 import java.util.logging.Logger;
@@ -86,12 +88,27 @@ final class QueryHandler {
                 ProtocolParameters.queryDataset(params), ProtocolParameters.bindings(params));
     }
 
+    /**
+     * The graphs {@code GRAPH ?g} ranges over: the dataset's named graphs that hold statements when the
+     * request or the query names a dataset (none when it names only default graphs), else every graph.
+     */
+    static List<Resource> namedGraphs(RepositoryConnection conn, Dataset dataset) {
+        if (dataset != null && !(dataset.getNamedGraphs().isEmpty() && dataset.getDefaultGraphs().isEmpty())) {
+            return dataset.getNamedGraphs().stream().filter(g -> conn.hasStatement(null, null, null, false, g))
+                    .map(g -> (Resource) g).toList();
+        }
+        try (var ids = conn.getContextIDs()) {
+            return ids.stream().toList();
+        }
+    }
+
     /** Evaluates the request on {@code conn} and writes the answer in the format the client accepts. */
     static void answer(HttpExchange ex, RepositoryConnection conn, Request r) throws IOException {
         String accept = ex.getRequestHeaders().getFirst("Accept");
         int timeout = r.timeout();
         long start = System.nanoTime();
-        Query q = conn.prepareQuery(QueryLanguage.SPARQL, r.query(), r.baseUri());
+        String text = EmptyGraphPatterns.rewrite(r.query(), () -> namedGraphs(conn, r.dataset() != null ? r.dataset() : r.parsed().getDataset()));
+        Query q = conn.prepareQuery(QueryLanguage.SPARQL, text, r.baseUri());
         q.setIncludeInferred(r.infer());
         q.setMaxExecutionTime(timeout);
         if (r.dataset() != null) q.setDataset(r.dataset());

@@ -15,7 +15,9 @@ import java.util.regex.Pattern;
  * ({@code "0.0"^^xsd:double} becomes {@code 0.0E0}, {@code "007"^^xsd:integer} becomes {@code 7}), so a
  * client reading the result does not get the stored term back. Here a number is written bare only when its
  * lexical form is already one that Turtle reads back as the same literal; otherwise, like every other
- * literal, in full ({@code "lexical"^^<datatype>}, {@code "text"@lang}).
+ * literal, in full ({@code "lexical"^^<datatype>}, {@code "text"@lang}). Booleans are always written in
+ * full: Turtle reads a bare {@code true} as a boolean, but RDF4J's TSV parser reads it as a plain string
+ * (its client, asking for TSV, got {@code "true"} back for {@code "true"^^xsd:boolean}).
  */
 final class TermFaithfulTsvWriter extends SPARQLResultsTSVWriter {
     private static final Pattern INTEGER = Pattern.compile("[+-]?[0-9]+");
@@ -51,12 +53,11 @@ final class TermFaithfulTsvWriter extends SPARQLResultsTSVWriter {
         }
     }
 
-    /** A lexical form that Turtle's short number syntax gives back unchanged with the same datatype. */
+    /** A lexical form that Turtle's short number syntax (and RDF4J's TSV parser) gives back unchanged with the same datatype. */
     private static boolean bareInTurtle(String label, IRI datatype) {
         if (XSD.INTEGER.equals(datatype)) return INTEGER.matcher(label).matches();
         if (XSD.DECIMAL.equals(datatype)) return DECIMAL.matcher(label).matches();
         if (XSD.DOUBLE.equals(datatype)) return DOUBLE.matcher(label).matches();
-        if (XSD.BOOLEAN.equals(datatype)) return label.equals("true") || label.equals("false");
         return false;
     }
 

@@ -47,6 +47,7 @@ class JenaClientTest {
             <http://t.example/s> <http://t.example/boolOne> "1"^^<http://www.w3.org/2001/XMLSchema#boolean> .
             <http://t.example/s> <http://t.example/int> "007"^^<http://www.w3.org/2001/XMLSchema#int> .
             <http://t.example/s> <http://t.example/double> "0.0"^^<http://www.w3.org/2001/XMLSchema#double> .
+            <http://t.example/s> <http://t.example/integer007> "007"^^<http://www.w3.org/2001/XMLSchema#integer> .
             <http://t.example/s> <http://t.example/plusInteger> "+5"^^<http://www.w3.org/2001/XMLSchema#integer> .
             <http://t.example/s> <http://t.example/decimal> "1.50"^^<http://www.w3.org/2001/XMLSchema#decimal> .
             <http://t.example/s> <http://t.example/escapes> "tab\\tquote\\"line\\nend" .

@@ -51,6 +51,36 @@ class QueryEndpointTest {
         return rows.stream().map(b -> b.getValue(var).stringValue()).toList();
     }
 
+    /**
+     * SPARQL 1.1 §18.6: {@code GRAPH ?g {}} has one solution per named graph (rdflib's Dataset.contexts()
+     * sends it). The fixture loads two ontology files, each into a graph of its own; the test adds a third.
+     */
+    @Test
+    void anEmptyGraphPatternListsTheNamedGraphs() throws Exception {
+        String a = "urn:kb:file:a-classes.ttl", b = "urn:kb:file:sub/b-individuals.ttl", extra = "http://t.example/empty-graph-test";
+        assertEquals(204, f.update("INSERT DATA { GRAPH <" + extra + "> { <http://t.example/s> <http://t.example/p> 1 } }").statusCode());
+        try {
+            String all = "SELECT ?name WHERE { GRAPH ?name {} } ORDER BY ?name";
+            assertEquals(List.of(extra, a, b), column(f.query(all, "application/sparql-results+json"), TupleQueryResultFormat.JSON, "name"));
+            // white space and a comment inside, lower case, $-variable
+            String spaced = "SELECT $name WHERE { graph $name { # nothing\n } } ORDER BY $name";
+            assertEquals(List.of(extra, a, b), column(f.query(spaced, "application/sparql-results+json"), TupleQueryResultFormat.JSON, "name"));
+            // FROM NAMED narrows the named graphs; FROM alone leaves none
+            String named = "SELECT ?name FROM NAMED <" + a + "> FROM NAMED <http://t.example/no-such-graph> WHERE { GRAPH ?name {} }";
+            assertEquals(List.of(a), column(f.query(named, "application/sparql-results+json"), TupleQueryResultFormat.JSON, "name"));
+            String fromOnly = "SELECT ?name FROM <" + a + "> WHERE { GRAPH ?name {} }";
+            assertEquals(List.of(), column(f.query(fromOnly, "application/sparql-results+json"), TupleQueryResultFormat.JSON, "name"));
+            // a named graph: one empty solution when it exists, none when not
+            assertEquals("true", f.query("ASK { GRAPH <" + a + "> {} }", "text/boolean").body().trim());
+            assertEquals("false", f.query("ASK { GRAPH <http://t.example/no-such-graph> {} }", "text/boolean").body().trim());
+            // text that only looks like the pattern stays as it is
+            String inString = "SELECT ?x WHERE { BIND(\"GRAPH ?g {}\" AS ?x) }";
+            assertEquals(List.of("GRAPH ?g {}"), column(f.query(inString, "application/sparql-results+json"), TupleQueryResultFormat.JSON, "x"));
+        } finally {
+            assertEquals(204, f.update("DROP GRAPH <" + extra + ">").statusCode());
+        }
+    }
+
     @Test
     void selectDefaultsToSparqlJson() throws Exception {
         HttpResponse<String> r = f.query(DEVICES, null);

@@ -86,6 +86,27 @@ class Rdf4jClientTest {
         assertEquals(want, got);
     }
 
+    /**
+     * TSV, the one text format RDF4J's client reads numbers and booleans from bare: its parser takes a
+     * bare {@code true} for a plain string and a bare {@code 007} for the integer 7, so only a term that
+     * reads back as itself may be written bare.
+     */
+    @Test
+    void tsvResultsCarryEveryTermAsStored() throws Exception {
+        Map<Value, Value> want = new HashMap<>();
+        expected().forEach(st -> want.put(st.getPredicate(), st.getObject()));
+        HTTPRepository tsv = new HTTPRepository(f.uri("/repositories/kb").toString());
+        tsv.setPreferredTupleQueryResultFormat(TupleQueryResultFormat.TSV);
+        Map<Value, Value> got = new HashMap<>();
+        try (RepositoryConnection conn = tsv.getConnection()) {
+            conn.prepareTupleQuery("SELECT ?p ?o WHERE { GRAPH <http://t.example/graph> { <http://t.example/s> ?p ?o } }").evaluate()
+                    .forEach(b -> got.put(b.getValue("p"), b.getValue("o")));
+        } finally {
+            tsv.shutDown();
+        }
+        assertEquals(want, got);
+    }
+
     @Test
     void binaryRdfCarriesTheGraph() throws Exception {
         try (RepositoryConnection conn = repository.getConnection()) {
