@@ -41,7 +41,7 @@ const only = ['--http-only', '--store', '--step', '--protocol'].find((flag) => p
 if (!only) {
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main], root);
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main, '--after-warm-up'], root);
-  // the pose planner (issue 9): plan.ru for every demo part and a 100,000-triangle part
+  // the pose planner: plan.ru for every demo part and a 100,000-triangle part
   run('java', ['-Xmx4g', '-cp', classpath, `-Dproject.root=${root}`, 'local.kb.grasp.bench.PoseBenchmark'], root);
 }
 // 3. the same over HTTP, against the real server

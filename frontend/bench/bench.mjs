@@ -189,7 +189,7 @@ async function openingBench() {
       await page.goto(`${server.url}/parts/${encodeURIComponent(CUBE)}/plan?gripper=${encodeURIComponent(SCHUNK)}`);
       await page.locator('app-part-viewer .viewer[data-rendered=true]').waitFor({ timeout: 120_000 });
       await page.waitForFunction(() => !document.querySelector('.progress'), null, { timeout: 120_000 });
-      // (a build before issue 9 §5, BENCH_STATIC_DIR, has no grasp card: its first frame is measured alone)
+      // (an older build, BENCH_STATIC_DIR, may have no grasp card: its first frame is measured alone)
       if (await page.locator('[data-testid=grasp]').count()) {
         await page.locator('[data-testid=grasp] [data-testid=pose-position]').waitFor({ timeout: 120_000 });
       }

@@ -1,4 +1,4 @@
-// GUI benchmark, STEP upload (issue 8: "file to annotated and drawn in the GUI <= 5 s" for the
+// GUI benchmark, STEP upload (the target: "file to annotated and drawn in the GUI <= 5 s" for the
 // 160-face part with 70 B-spline faces, with a warm worker). In headless chromium against the
 // real server (its STEP worker started and reported ready, and one file converted before the
 // runs): the file chosen in "Upload New Part" -> converted (POST /import/step) -> uploaded,

@@ -1,4 +1,4 @@
-// Issue 19 §4: the Grasp Planner draws the workcell's arm (the UR5e of workcell.ttl) at the selected
+// The Grasp Planner draws the workcell's arm (the UR5e of workcell.ttl) at the selected
 // pose's joint values, says whether it reaches the pose, lets the operator move the part's pick
 // location (out of reach: no executable grasp, the reach reason; back: executable again), and
 // "Export for the robot" downloads the grasps as a file. Its own part, deleted at the end.

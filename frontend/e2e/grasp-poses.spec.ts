@@ -1,4 +1,4 @@
-// Issue 9 §5: the Grasp Planner draws the gripper on the part at a planned pose, steps through
+// The Grasp Planner draws the gripper on the part at a planned pose, steps through
 // a match's poses, saves one, and shows the saved grasp when it opens again; a match that is
 // valid but not executable says why. Each test makes its own part.
 import { Page, expect, test } from '@playwright/test';
@@ -244,7 +244,7 @@ test('planning again that fails keeps the stored plan and the saved grasp on scr
 });
 
 test('at a pose the camera looks across the jaws: the contact of a small part is not hidden by the gripper', async ({ page }) => {
-  // issue 20 §2: a nut-sized part (17 × 17 × 8 mm, lying flat) held from above by one side pair
+  // a nut-sized part (17 × 17 × 8 mm, lying flat) held from above by one side pair
   const nut = await addBox('E2EPoseSmall', 'E2E small part', [17, 17, 8]);
   await annotate(nut.iri);
   await page.goto(planner(nut.iri));

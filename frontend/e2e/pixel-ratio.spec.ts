@@ -1,4 +1,4 @@
-// Issue 20 §1: the 3D view fills its box at every device pixel ratio (a laptop at 1.25 or 2, a
+// The 3D view fills its box at every device pixel ratio (a laptop at 1.25 or 2, a
 // phone at 3), the whole part in view, the axis gizmo drawn. Before, the canvas (made by three.js
 // in code, out of reach of the viewer's scoped styles) showed its drawing buffer at device pixels:
 // at ratio 2 the part twice too large, cropped to its top-left quarter, the gizmo cut off.

@@ -1,4 +1,4 @@
-// The 3D view as a CAD viewer user expects it (issue 10, findings 1-5, 9 and 17).
+// The 3D view as a CAD viewer user expects it .
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { rendered } from './view';
@@ -240,7 +240,7 @@ test('9 · keyboard only: face list, keys that turn and zoom the view, focus on 
 });
 
 test('18 · noGrasp marks undo and redo (keys and buttons), Escape clears them, a skip link leads into the 3D view', async ({ page }) => {
-  // issue 20 §6
+  // undo and redo of noGrasp marks, Escape, the skip link
   const b = await addBox('E2EView18', 'E2E view eighteen');
   await page.goto(annotator(b.iri));
   await rendered(page);
@@ -282,7 +282,7 @@ test('18 · noGrasp marks undo and redo (keys and buttons), Escape clears them, 
 });
 
 test('19 · on a touch screen a tap names the face it marks', async ({ browser }) => {
-  // issue 20 §6: the finger's pointerleave after the tap cleared the name (or left another face's)
+  // the finger's pointerleave after the tap cleared the name (or left another face's)
   const b = await addBox('E2EView19', 'E2E view nineteen', [60, 40, 30]);
   const context = await browser.newContext({ viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
   const page = await context.newPage();

@@ -1,4 +1,4 @@
-# Where a part stands on the table (issue 19): fill EVERY `VALUES (?object ?x ?y ?turn) { }` block
+# Where a part stands on the table: fill EVERY `VALUES (?object ?x ?y ?turn) { }` block
 # with rows `(<object> x y turn)`: the part's resting frame (the table under its centre of mass)
 # moved to (x, y) mm in the table's frame and turned by `turn` degrees about the table's +z. It
 # replaces the part's grasp:pickLocation (absent: the workcell's default, in front of the robot).

@@ -98,7 +98,7 @@ export class GraspPlannerComponent {
   protected readonly posePlanError = signal<unknown>(null);
   protected readonly planNotice = signal<string | null>(null);
   /**
-   * How long plan.ru has run so far, shown instead of a guess (issue 20 §3: "a few seconds" was
+   * How long plan.ru has run so far, shown instead of a guess ("a few seconds" was
    * 30 s on a busy store); the clock ticks once a second while planning.
    */
   private readonly planningSince = signal(0);
@@ -936,7 +936,7 @@ export class GraspPlannerComponent {
   }
 
   /**
-   * What the match's number is (issue 20 §4: one number beside another without a name read as two
+   * What the match's number is (one number beside another without a name read as two
    * scores of one thing): the feasibility score of the match, not the score of a pose.
    */
   protected scoreTitle(m: GraspMode): string {

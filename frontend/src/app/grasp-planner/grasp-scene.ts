@@ -40,7 +40,7 @@ export class GraspScene {
       this.gripper.add(link);
       const copy = new Group();
       copy.name = `${link.name} (pre-grasp)`;
-      // an outline (the links' edges): a see-through copy in front of the part hid the contact (issue 20 §2)
+      // an outline (the links' edges): a see-through copy in front of the part hid the contact
       const edges = new LineSegments(link.edges.geometry, GraspScene.ghostEdges);
       edges.raycast = () => undefined;
       copy.add(edges);

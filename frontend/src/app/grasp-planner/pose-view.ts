@@ -1,4 +1,4 @@
-// Where the camera looks from at a grasp pose (issue 20 §2): the default view put the gripper's
+// Where the camera looks from at a grasp pose: the default view put the gripper's
 // body and its pre-grasp copy between the camera and the part, so that on a hex nut the part
 // could not be seen at all. Across the jaws (perpendicular to the closing axis and to the
 // approach) both fingers, the part between them and the contact are in view, the body above or

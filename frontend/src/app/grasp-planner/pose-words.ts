@@ -67,7 +67,7 @@ function causeText(text: string): string {
 
 /** "the part weighs 4.02 kg; two pads at 80 N and μ 0.3 hold 2.44 kg here with the safety factor 2" */
 const WEIGHT_REASON = /^the part weighs /;
-/** "the UR5e reaches none of the 96 poses with contact": the arm takes none of the poses that would grip (issue 19) */
+/** "the UR5e reaches none of the 96 poses with contact": the arm takes none of the poses that would grip */
 const REACH_HEAD = /^the (.+) reaches none of the (\d+) poses? with contact$/;
 
 /**

@@ -198,7 +198,7 @@ describe('plain words', () => {
     const heavy = 'the part weighs 4.02 kg; two pads at 80 N and μ 0.3 hold 2.44 kg here with the safety factor 2';
     expect(notExecutableText(heavy)).toEqual({ summary: 'The grip cannot hold the part\'s weight:', causes: [heavy] });
     expect(mainCause(heavy)).toBe(heavy);
-    // the arm reaches none of the poses (issue 19): the store's reason, its count and example as for collisions
+    // the arm reaches none of the poses: the store's reason, its count and example as for collisions
     const far = 'the UR5e reaches none of the 96 poses with contact; beyond the arm\'s reach (96 poses, e.g. 1,009 mm from the '
       + 'robot\'s base: beyond its 850 mm reach)';
     expect(notExecutableText(far)).toEqual({

@@ -501,7 +501,7 @@ export class PartViewerComponent implements OnDestroy {
   }
 
   private onPointerLeave(event: PointerEvent): void {
-    // a finger lifted off the screen "leaves" right after its tap: the tapped face stays named (issue 20 §6:
+    // a finger lifted off the screen "leaves" right after its tap: the tapped face stays named (
     // on a phone the face a tap marked was not named, or another one was)
     if (event.pointerType === 'touch') return;
     this.pointer = undefined;

@@ -8,7 +8,7 @@ import org.eclipse.rdf4j.repository.RepositoryConnection;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * The export of a part's executable grasps with one gripper for robot programs (issue 19):
+ * The export of a part's executable grasps with one gripper for robot programs (docs/robot-export.md):
  * {@code moveit_msgs/msg/Grasp} messages as JSON or YAML, or the minimal pick task of one grasp
  * as JSON (docs/robot-export.md). Reads the store with the files of {@code sparql/}; changes nothing.
  */

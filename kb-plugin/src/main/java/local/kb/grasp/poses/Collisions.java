@@ -4,7 +4,7 @@ import java.util.List;
 
 /**
  * The staged collision check of one candidate pose against the part and the table, cheap
- * stages first (issue 9 §2): 1. each finger at the pre-grasp opening; 2. the fingers closing
+ * stages first: 1. each finger at the pre-grasp opening; 2. the fingers closing
  * onto the faces, up to {@link #CONTACT_SAG} short of the grasp (pads touching the contact faces
  * is allowed: touching is no overlap, see {@link Separation}), and the rigid links at the grasp,
  * with full containment caught; 3. every

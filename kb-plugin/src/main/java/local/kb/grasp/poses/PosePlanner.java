@@ -23,7 +23,7 @@ import local.kb.grasp.vocab.GRASP;
 /**
  * Turns one valid grasp mode (a capability of a gripper matched with a condition of a part) into
  * concrete gripper poses: candidates sampled in the freedom the mode leaves, the jaw opening from
- * the fingers' joints, the staged collision check, and a score with its terms (issue 9 §1–§3).
+ * the fingers' joints, the staged collision check, and a score with its terms.
  *
  * <ul>
  * <li>Two parallel planar faces (from outside or inside): the jaw closes along the faces' normal;
@@ -271,7 +271,7 @@ public final class PosePlanner {
                 return modePlan(false, why.toString(), List.of(shown), total);
             }
             // the head counts the poses its causes count: the candidates and those sampled but dropped before
-            // (issue 20 §4: "none of the 12 candidate poses" stood beside a cause of 84 poses)
+            // ("none of the 12 candidate poses" stood beside a cause of 84 poses: PlanningQueriesTest)
             int sampled = total + dropped.values().stream().mapToInt(Integer::intValue).sum();
             StringBuilder why = new StringBuilder(littleContact == 0
                     ? "no collision-free pose among " + sampled + " candidates" : tooLittleContact(littleContact, bestLittle));

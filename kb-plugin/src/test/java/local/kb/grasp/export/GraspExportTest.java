@@ -47,7 +47,7 @@ import local.kb.grasp.planning.GraspPlanner;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * The export of grasps for robot programs (issue 19) on a real RDF4J repository with every
+ * The export of grasps for robot programs (docs/robot-export.md) on a real RDF4J repository with every
  * ontology file, the demo cube annotated and planned with the Schunk gripper and the suction
  * gripper. Expectations come from the store through the product's own queries (grasps.rq,
  * configurations.rq, score-terms.rq) and from the message definitions of ROS 2 (the field names

@@ -20,7 +20,7 @@ import local.kb.grasp.robot.DhForwardKinematics;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * The demo workcell's UR5e in planning (issue 19), on a real repository: every joint
+ * The demo workcell's UR5e in planning, on a real repository: every joint
  * configuration stored with a pose, put through the test's own forward kinematics of the
  * published DH table, gives the stored gripper pose in the workcell (the base at the table's
  * origin, the gripper straight on the flange, as workcell.ttl states: checked here), the pre-grasp

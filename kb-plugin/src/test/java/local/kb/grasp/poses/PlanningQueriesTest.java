@@ -154,7 +154,7 @@ class PlanningQueriesTest {
     }
 
     /**
-     * Issue 20 §4: "none of the 12 candidate poses is free of collisions" stood beside a cause of 84
+     * "None of the 12 candidate poses is free of collisions" stood beside a cause of 84
      * poses (poses dropped before they became candidates). The head's count is now the sum of its
      * causes' counts, checked on every demo part with both grippers by adding up the reason's own numbers.
      */

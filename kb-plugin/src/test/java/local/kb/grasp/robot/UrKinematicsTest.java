@@ -65,7 +65,7 @@ class UrKinematicsTest {
             solved++;
         }
         assertTrue(solved > 150);
-        // the figure for issue 19's target (a demo part's ~50 poses, each at the grasp, the pre-grasp and the lift: ~150 calls); printed, not asserted
+        // the figure for the IK target of docs/benchmarks.md (a demo part's ~50 poses, each at the grasp, the pre-grasp and the lift: ~150 calls); printed, not asserted
         double[] target = matrix(flange(new double[] {0.3, -1.2, 1.1, -0.6, 1.4, 0.2}));
         long t0 = System.nanoTime();
         for (int i = 0; i < 10_000; i++) {

@@ -41,7 +41,7 @@ import local.kb.grasp.parts.Solids;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
- * The store survives {@code kill -9} (issue "Data integrity" §2): the shipped server
+ * The store survives {@code kill -9}: the shipped server
  * ({@code target/kb-server.jar}, its own JVM) is killed at random moments of the GUI's upload, an
  * annotation, a noGrasp change and a part delete, 20 times in all. Every restart opens, and the
  * store then equals the state before or after one of the operation's requests (every statement of

@@ -27,7 +27,7 @@ import local.kb.grasp.sparql.SparqlFiles;
 
 /**
  * What a client uploads stays asserted, term for term, until it is deleted; a delete leaves nothing
- * of the part behind (issue "What is stored stays stored"). Over HTTP against the real server on the
+ * of the part behind. Over HTTP against the real server on the
  * project's ontologies; expectations from the uploaded files themselves (parsed independently with Rio).
  */
 class StoredStatementsTest {
