@@ -54,7 +54,7 @@
         <artifactId>slf4j-api</artifactId>
         <version>${slf4j.version}</version>
       </dependency>
-      <!-- mapdb (pulled by the NativeStore) declares version ranges that send Maven to an
+      <!-- mapdb (pulled by rdf4j-sail-lmdb through rdf4j-collection-factory-mapdb3) declares version ranges that send Maven to an
            unreachable snapshot repository: pin what it ranges over. -->
       <dependency>
         <groupId>org.jetbrains.kotlin</groupId>

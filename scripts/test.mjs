@@ -87,7 +87,7 @@ const maven = {
   async run() {
     // stale reports of an earlier run must not be counted
     for (const dir of REPORT_DIRS.flatMap((name) => findDirs(root, name))) rmSync(dir, { recursive: true, force: true });
-    // verify = unit tests, then package (the shipped jars), RDF4J's repository suite, then the integration
+    // verify = unit tests and RDF4J's repository suite (both in the test phase), then package (the shipped jars), then the integration
     // tests on the jars. A failing test does not stop the later ones (they are counted from the reports);
     // a build error still does.
     const code = await exec('mvn', ['-B', 'verify', '-Dmaven.test.failure.ignore=true']);

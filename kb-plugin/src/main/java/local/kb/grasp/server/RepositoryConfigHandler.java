@@ -14,8 +14,8 @@ import java.io.IOException;
 
 /**
  * {@code GET /repositories/kb/config}: the repository's configuration in RDF4J's configuration vocabulary
- * (what {@code deploy/kb-repository.ttl} creates on a stock RDF4J Server: an LMDB store without an
- * inferencer). The embedded server has one fixed repository, so the configuration cannot be changed.
+ * (an LMDB store without an inferencer; {@code deploy/kb-repository.ttl} creates a NativeStore on a stock
+ * RDF4J Server, whose LMDB store of 5.0.3 fails there, see that file). The embedded server has one fixed repository, so the configuration cannot be changed.
  */
 final class RepositoryConfigHandler {
     void handle(HttpExchange ex) throws IOException {
