@@ -1,7 +1,7 @@
 # Removes geometric conditions that must not stay, so that annotating never keeps stale ones:
 #  1. conditions that contain a face which no longer belongs to any shell (its part was deleted
 #     or replaced by other means than parts/delete.ru, which removes a part's conditions itself);
-#  2. conditions of the annotated object(s) whose IRI is not the one DESIGN.md's rule mints
+#  2. conditions of the annotated object(s) whose IRI is not the one docs/design.md's rule mints
 #     (<namespace of the first face> + class local name + "_" + face local name ["-" + second
 #     face local name]): conditions of an earlier version were named from local names alone
 #     (grasp:CylindricalFaceOutwards_BearingRing_Face1), so two parts whose local names coincide

@@ -29,7 +29,7 @@
 #   matching then fails its area check ("missing value") instead of hiding the face.
 #   Existing conditions are skipped.
 #
-# Condition IRIs follow DESIGN.md: minted in the namespace of the (first) face, e.g.
+# Condition IRIs follow docs/design.md: minted in the namespace of the (first) face, e.g.
 # <…/bearing-ring.owl#PlanarFaceOutwards_Face3>, <…#TwoParallelPlanarFacesOutwards_Face1-Face2>
 # (faces ordered by IRI string), never from local names alone.
 #
@@ -111,7 +111,7 @@ WHERE {
       ?f2 cad:representedBy/cad:directionNormal ?oppositeNormal2 .
       FILTER (COALESCE(?forward1, true) = COALESCE(?forward2, true))
     }
-    # DESIGN.md's rule: in the namespace of the first face (faces ordered by IRI), never from local
+    # docs/design.md's rule: in the namespace of the first face (faces ordered by IRI), never from local
     # names alone (parts of different files share local names such as Face1)
     BIND (IRI(CONCAT(IF(CONTAINS(STR(?f1), "#"), CONCAT(STRBEFORE(STR(?f1), "#"), "#"), REPLACE(STR(?f1), "[^/]*$", "")),
         STRAFTER(STR(?conditionClass), "#"),

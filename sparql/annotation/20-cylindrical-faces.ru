@@ -3,7 +3,7 @@
 # is that normal when cad:hasForwardOrientation is true (a shaft: Outwards) and its negation
 # when false (a bore: Inwards).
 #
-# Condition IRIs follow DESIGN.md: <face namespace> + class local name + "_" + face local name.
+# Condition IRIs follow docs/design.md: <face namespace> + class local name + "_" + face local name.
 #
 # One object: insert `VALUES ?object { <iri> }` at the `#@restrict ?object` line.
 # Unchanged, every object is annotated. Idempotent (the same triples again add nothing).
@@ -27,6 +27,6 @@ WHERE {
   ?surface rdf:type cad:CylindricalSurface ; cad:radius ?radius .
   OPTIONAL { ?face cad:hasForwardOrientation ?forward }
   BIND (IF(COALESCE(?forward, true), grasp:CylindricalFaceOutwards, grasp:CylindricalFaceInwards) AS ?conditionClass)
-  # DESIGN.md's rule: in the face's namespace, never from local names alone
+  # docs/design.md's rule: in the face's namespace, never from local names alone
   BIND (IRI(CONCAT(IF(CONTAINS(STR(?face), "#"), CONCAT(STRBEFORE(STR(?face), "#"), "#"), REPLACE(STR(?face), "[^/]*$", "")), STRAFTER(STR(?conditionClass), "#"), "_", IF(CONTAINS(STR(?face), "#"), STRAFTER(STR(?face), "#"), REPLACE(STR(?face), "^.*/", "")))) AS ?condition)
 }

@@ -1,5 +1,5 @@
-# The part's stable resting placements on the table (DESIGN.md "Placement, physical facts and
-# the robot"): the faces of its convex hull on which it rests with the centre of mass above the
+# The part's stable resting placements on the table (docs/design.md "Placement, physical facts and
+# the arm"): the faces of its convex hull on which it rests with the centre of mass above the
 # support polygon, ranked by how likely it comes to rest so (kbf:restingPlacements, in the plugin:
 # the hull, the solid angles and the tipping are no work for SPARQL). The 12 most stable are
 # stored, rank 1 first; the planner plans for the object's grasp:chosenPlacement, else rank 1.

@@ -2,7 +2,7 @@
 # Not part of the annotation sequence (that is the NN-*.ru files): a client fills BOTH
 # VALUES blocks with the same rows, one per face it decides on: `(<face> true)` to flag
 # it, `(<face> false)` to clear it. Unchanged (empty VALUES) it changes nothing.
-# Conditions are kept for flagged faces; matching rejects them (DESIGN.md).
+# Conditions are kept for flagged faces; matching rejects them (docs/design.md).
 # A real change of a face's flag makes the planned grasp modes of its object stale: the
 # first operation also drops them (with their poses), so robot programs never read a plan
 # made with the old flags; plan again (planning/plan.ru).

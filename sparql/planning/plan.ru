@@ -1,4 +1,4 @@
-# Plans grasp modes and poses and stores them (DESIGN.md "Grasp modes and poses"): for each
+# Plans grasp modes and poses and stores them (docs/design.md "Grasp modes and poses"): for each
 # object and gripper, every match of a capability of the gripper with a geometric condition of
 # the object becomes a grasp:GraspMode (valid or not, with reasons); each valid mode gets its
 # collision-checked, scored poses from the plugin (kbf:graspPlan), executable or not (with the

@@ -8,7 +8,7 @@
 - IRIs: one namespace per file, ``http://kb.local/rest/kb/cad/<name>-<hash>.owl#`` where
   <hash> is the start of the file's SHA-256 and <name> a slug of its top product's name:
   importing the same file again gives the same IRIs (the upload path can refuse or replace
-  it), and two files never share one (DESIGN.md's IRI rule: local names such as Part1 or
+  it), and two files never share one (docs/design.md's IRI rule: local names such as Part1 or
   Face1 are unique only within a file).
 """
 from __future__ import annotations

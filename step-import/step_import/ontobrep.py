@@ -1,4 +1,4 @@
-"""One solid as OntoBREP (DESIGN.md): Compound → Solid → Shell → Face → Wire → Edge → Vertex,
+"""One solid as OntoBREP (docs/design.md): Compound → Solid → Shell → Face → Wire → Edge → Vertex,
 surfaces, curves, points and a triangulation per face.
 
 Topology comes from OpenCascade's indexed maps (``TopExp.MapShapes_s``), which hold each

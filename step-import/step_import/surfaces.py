@@ -6,7 +6,7 @@ routinely write planes and cylinders as B-spline surfaces; ``GeomConvert_SurfToA
 recognises them (within RECOGNITION_TOLERANCE over the face's own parameter range) and they
 are written as what they are.
 
-Each OntoBREP surface class fixes its own normal (DESIGN.md: a plane's is directionNormal, a
+Each OntoBREP surface class fixes its own normal (docs/design.md: a plane's is directionNormal, a
 cylinder's points away from its axis, …), which need not be OpenCascade's parametric
 normal (a left-handed frame flips it, a recognised B-spline has a parametrisation of its
 own). So ``cad:hasForwardOrientation`` is decided by comparing, at one point of the face,

@@ -1,6 +1,6 @@
 """Reading the importer's Turtle back with rdflib (an independent Turtle parser) and the
-OntoBREP contract of DESIGN.md: faces of an object, their surfaces, outward normals and
-triangles. Written for the tests from DESIGN.md, not from the importer's code."""
+OntoBREP contract of docs/design.md: faces of an object, their surfaces, outward normals and
+triangles. Written for the tests from docs/design.md, not from the importer's code."""
 from __future__ import annotations
 
 import math
@@ -90,7 +90,7 @@ class OntoBrep:
         return sum(norm(cross(sub(b, a), sub(c, a))) / 2 for a, b, c in self.triangles(face))
 
     def outward_normal(self, face, point):
-        """DESIGN.md: the surface's normal (plane: directionNormal; cylinder: radially away from the
+        """docs/design.md: the surface's normal (plane: directionNormal; cylinder: radially away from the
         axis; cone: away from the axis, cad.ttl), negated when cad:hasForwardOrientation is false."""
         s = self.surface(face)
         kind = self.kind(face)

@@ -61,7 +61,7 @@ def test_block_topology_is_shared(converted):
 
 @pytest.mark.parametrize("maker", SINGLE_SOLIDS)
 def test_outward_normals_point_out_of_the_material(converted, maker):
-    """Every triangle winds along the face's outward normal (DESIGN.md's rule from the surface and
+    """Every triangle winds along the face's outward normal (docs/design.md's rule from the surface and
     cad:hasForwardOrientation), and that normal leaves the solid: just outside the face is outside
     the solid, just inside is inside (OpenCascade's classifier on the file read independently)."""
     c = converted(maker)

@@ -12,7 +12,7 @@ export const CONDITION_CLASSES = [
   'PlanarFaceOutwards',
 ].map((name) => GRASP + name);
 
-/** Parameters a condition may carry, with units (DESIGN.md: mm, mm²). */
+/** Parameters a condition may carry, with units (docs/design.md: mm, mm²). */
 export const PARAMETERS: { key: keyof ConditionParams; label: string; unit: string }[] = [
   { key: 'distanceEuclidean', label: 'distance', unit: 'mm' },
   { key: 'overlappingArea', label: 'overlapping area', unit: 'mm²' },

@@ -74,7 +74,7 @@ export function row(...terms: string[]): string {
   return `(${terms.join(' ')})`;
 }
 
-/** Local name: after `#`, else after the last `/` (DESIGN.md). */
+/** Local name: after `#`, else after the last `/` (docs/design.md). */
 export function localName(value: string): string {
   const hash = value.indexOf('#');
   return hash >= 0 ? value.slice(hash + 1) : value.slice(value.lastIndexOf('/') + 1);

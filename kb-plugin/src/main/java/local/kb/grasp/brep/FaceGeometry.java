@@ -102,7 +102,7 @@ public final class FaceGeometry {
 
     /**
      * The unit outward normal of a planar face: the plane's normal, negated for a reversed face
-     * (DESIGN.md "Orientation"). Needs the surface only, not the triangles.
+     * (docs/design.md "Orientation"). Needs the surface only, not the triangles.
      */
     public Vector3D outwardNormal() {
         if (!(surface instanceof Surface.Plane plane) || plane.normal() == null || plane.normal().getNorm() < 1e-12) {

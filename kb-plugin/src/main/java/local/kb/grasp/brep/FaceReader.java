@@ -11,7 +11,7 @@ import org.eclipse.rdf4j.model.vocabulary.RDF;
 import local.kb.grasp.vocab.CAD;
 
 /**
- * Reads one {@code cad:Face} from a graph, following the OntoBREP contract (DESIGN.md).
+ * Reads one {@code cad:Face} from a graph, following the OntoBREP contract (docs/design.md).
  * Types are checked on the asserted {@code rdf:type} values or on the surface's own
  * properties, because the store may run without RDFS inference.
  */

@@ -16,7 +16,7 @@ import local.kb.grasp.vocab.GRASP;
 import local.kb.grasp.vocab.SMEROBOTICS;
 
 /**
- * Writes a {@link Brep} solid as OntoBREP (DESIGN.md): Compound1 → Solid1 → Shell1 → Face1…, wires, edges,
+ * Writes a {@link Brep} solid as OntoBREP (docs/design.md): Compound1 → Solid1 → Shell1 → Face1…, wires, edges,
  * vertices, points, planes/cylindrical surfaces, lines/circles, triangulations. Local names are numbered
  * in order of first encounter, faces in the order they were built.
  */

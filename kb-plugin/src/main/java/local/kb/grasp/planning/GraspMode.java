@@ -6,7 +6,7 @@ import java.util.Set;
 
 /**
  * One match of a gripper's grasping capability with an object's geometric condition: a
- * grasp mode when it is valid. Invalid ones keep their reasons (DESIGN.md "Matching").
+ * grasp mode when it is valid. Invalid ones keep their reasons (docs/design.md "Matching").
  *
  * @param score mean of the feasibility scores of the capability's value checks that name a
  *              method; empty when none does (such modes rank after scored ones)

@@ -4,7 +4,7 @@ import java.util.List;
 
 /**
  * The part as the planner sees it: its closed triangle mesh with a bounding-volume hierarchy,
- * resting on the table in one placement (DESIGN.md "Placement, physical facts and the robot"),
+ * resting on the table in one placement (docs/design.md "Placement, physical facts and the arm"),
  * and its mass. Everything stays in the part's own frame; the placement only says which way is
  * up there and where the table plane lies.
  */
@@ -68,7 +68,7 @@ final class PartModel {
     }
 
     /**
-     * The part's resting frame (DESIGN.md {@code grasp:pickLocation}): the table's axes, the origin
+     * The part's resting frame (docs/design.md {@code grasp:pickLocation}): the table's axes, the origin
      * on the table under the centre of mass; this maps the part's frame into it. The pick location
      * then places that frame in the table's.
      */

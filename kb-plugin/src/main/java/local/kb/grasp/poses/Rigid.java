@@ -2,7 +2,7 @@ package local.kb.grasp.poses;
 
 /**
  * A rigid transformation as the knowledge base writes it: a 4×4 matrix, row-major, millimetres,
- * {@code a14 a24 a34} the translation (DESIGN.md {@code cad:TransformationMatrix}). Immutable.
+ * {@code a14 a24 a34} the translation (docs/design.md {@code cad:TransformationMatrix}). Immutable.
  */
 public final class Rigid {
     public static final Rigid IDENTITY = new Rigid(new double[] {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});

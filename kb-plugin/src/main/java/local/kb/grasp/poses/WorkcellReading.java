@@ -16,7 +16,7 @@ import local.kb.grasp.vocab.SMEROBOTICS;
 import local.kb.grasp.vocab.SWDL;
 
 /**
- * Reads the workcell's arm from its kinematic chain (DESIGN.md "The arm"): the nodes below the
+ * Reads the workcell's arm from its kinematic chain (docs/design.md "Placement, physical facts and the arm"): the nodes below the
  * workcell with their poses in its frame, the table (the workcell's first link), the robot that
  * carries the gripper (else the workcell's first robot, which takes the gripper from its station
  * with a tool changer: then the gripper's own mounting is the tool transform), its six revolute

@@ -3,7 +3,7 @@ package local.kb.grasp.vocab;
 import org.eclipse.rdf4j.model.IRI;
 import org.eclipse.rdf4j.model.impl.SimpleValueFactory;
 
-/** IRIs of the `http://kb.local/rest/kb/smerobotics.owl#` vocabulary (DESIGN.md, fixed contract). */
+/** IRIs of the `http://kb.local/rest/kb/smerobotics.owl#` vocabulary (docs/design.md, fixed contract). */
 public final class SMEROBOTICS {
     public static final String NAMESPACE = "http://kb.local/rest/kb/smerobotics.owl#";
 

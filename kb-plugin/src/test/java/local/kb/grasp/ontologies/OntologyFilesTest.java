@@ -88,7 +88,7 @@ class OntologyFilesTest {
     void everyUsedTermIsDeclaredOnceWithoutPunning() {
         Set<IRI> classes = typed(OWL.CLASS), objProps = typed(OWL.OBJECTPROPERTY),
                 dataProps = typed(OWL.DATATYPEPROPERTY), annProps = typed(OWL.ANNOTATIONPROPERTY);
-        // plain rdf:Property: DESIGN.md uses swdl:jointValue with a literal (of a joint) and with a
+        // plain rdf:Property: docs/design.md uses swdl:jointValue with a literal (of a joint) and with a
         // value node (of a joint configuration); declared once, as neither kind of OWL property
         Set<IRI> plainProps = typed(RDF.PROPERTY);
         Set<String> problems = new TreeSet<>();

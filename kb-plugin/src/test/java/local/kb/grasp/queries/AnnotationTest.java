@@ -136,7 +136,7 @@ class AnnotationTest {
 
     @Test
     void conditionIrisFollowTheNamingRule() {
-        // DESIGN.md: the face's namespace + class local name _ face local name(s), the two ordered by IRI string
+        // docs/design.md: the face's namespace + class local name _ face local name(s), the two ordered by IRI string
         String cubeNs = "http://kb.local/rest/kb/cad/cube-block.owl#";
         Map<String, Map<String, Value>> cube = conditionsOf("CubeBlock");
         assertTrue(cube.containsKey(cubeNs + "TwoParallelPlanarFacesOutwards_Face1-Face2"), cube.keySet()::toString);

@@ -30,7 +30,7 @@ import local.kb.grasp.sparql.SparqlFiles;
 
 /**
  * Parts from different files whose object and face local names all coincide (CAD exports name
- * their faces Face1…; DESIGN.md "Geometric conditions": IRIs minted in the face's namespace):
+ * their faces Face1…; docs/design.md "Geometric conditions": IRIs minted in the face's namespace):
  * each part annotates, plans and deletes on its own.
  * <ul>
  * <li>A: the geometry of the demo CylinderBasic (r = 20, h = 50) as {@code <http://example.org/a#BearingRing>},

@@ -21,7 +21,7 @@ import local.kb.grasp.sparql.SparqlFiles;
 
 /**
  * A store kept from an earlier version (conditions named grasp:Class_ObjectLocalName_FaceLocalName)
- * is brought to DESIGN.md's rule at start-up: each part with such conditions is annotated again,
+ * is brought to docs/design.md's rule at start-up: each part with such conditions is annotated again,
  * and afterwards every condition is minted in its face's namespace. On the product's own store.
  */
 class ConditionIriMigrationTest {
