@@ -23,6 +23,7 @@ def main(argv: list[str] | None = None) -> int:
     out = claim_stdout()
     started = time.perf_counter()
     from . import Options, StepImportError, convert  # after claim_stdout: OpenCascade loads here
+    from .progress import Progress
     options = Options()
     if args.deflection is not None:
         options.relative_deflection = args.deflection
@@ -34,11 +35,15 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as e:
         print(f"import-step: cannot read {args.file}: {e.strerror}", file=sys.stderr)
         return 1
+    # on a terminal the stages show as they come, on one line; a log or a pipe gets the summary only
+    progress = Progress(_show_on_terminal) if sys.stderr.isatty() else None
     try:
-        result = convert(data, args.name, options, file_name=args.file)
+        result = convert(data, args.name, options, file_name=args.file, progress=progress)
     except StepImportError as e:
+        _clear_terminal_line(progress)
         print(f"import-step: {args.file}: {e}", file=sys.stderr)
         return 1
+    _clear_terminal_line(progress)
     out.write(result.document)
     faces = sum(p.stats.faces for p in result.parts)
     triangles = sum(p.stats.triangles for p in result.parts)
@@ -52,3 +57,18 @@ def main(argv: list[str] | None = None) -> int:
     for w in result.warnings:
         print(f"  warning: {w}", file=sys.stderr)
     return 0
+
+
+def _show_on_terminal(state: dict) -> None:
+    text = f"import-step: {state['stage']}"
+    if "total" in state:
+        text += f": {state['done']:,} of {state['total']:,} faces"
+    if state.get("parts", 1) > 1:
+        text += f" (part {state['part']:,} of {state['parts']:,})"
+    sys.stderr.write("\r\x1b[K" + text)
+    sys.stderr.flush()
+
+
+def _clear_terminal_line(progress) -> None:
+    if progress is not None:
+        sys.stderr.write("\r\x1b[K")

@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import hashlib
+import itertools
 import re
 import time
 import unicodedata
@@ -29,6 +30,7 @@ from . import reading
 from .merging import Merged, merge_faces
 from .errors import StepImportError
 from .ontobrep import Counters, PartStats, PartWriter, shape_map, size_of
+from .progress import Progress
 from .binary_rdf import BinaryRdfWriter
 from .turtle import CAD, SMEROBOTICS, TurtleWriter, double, string
 
@@ -227,13 +229,30 @@ def _matrix(out: TurtleWriter | BinaryRdfWriter, term: str, location: TopLoc_Loc
     out.block(term, "cad:TransformationMatrix", pairs)
 
 
-def convert(data: bytes, name: str | None = None, options: Options | None = None, file_name: str | None = None) -> Result:
+def _join_faces(parts: list[_Part], options: Options, progress: Progress) -> list[Merged]:
+    """Joins the faces on one surface of every part (merging.py), which then holds the joined solid."""
+    before = [shape_map(part.solid, S.TopAbs_FACE).Size() for part in parts]
+    progress.stage("joining faces", total=sum(before), parts=len(parts))
+    joined = []
+    for k, part in enumerate(parts):
+        merged = merge_faces(part.solid) if options.merge_faces else Merged(part.solid, 0, 0)
+        part.solid = merged.shape
+        joined.append(merged)
+        progress.advance(sum(before[:k + 1]), part=k + 1)
+    return joined
+
+
+def convert(data: bytes, name: str | None = None, options: Options | None = None, file_name: str | None = None,
+            progress: Progress | None = None) -> Result:
     """``name``: the label the operator gives (the part's, or the assembly's); ``file_name``: the
-    uploaded file's name, what parts are labelled after when the file names them with nothing."""
+    uploaded file's name, what parts are labelled after when the file names them with nothing;
+    ``progress`` hears how far the conversion is (progress.py)."""
     options = options or Options()
     options.check()
+    progress = progress or Progress()
     name = (name or "").strip() or None
     started = time.perf_counter()
+    progress.stage("reading")
     content = reading.read(data)
     read_seconds = time.perf_counter() - started
     warnings: list[str] = []
@@ -262,21 +281,25 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
     ])
     counters = Counters()
     summaries: list[PartSummary] = []
+    joined = _join_faces(parts, options, progress)
+    writers = [PartWriter(out, counters, max(size_of(part.solid) * options.relative_deflection, 1e-6),
+                          options.angular_deflection, options.parallel) for part in parts]
+    # the faces of the parts before each part: the stages count the file's faces
+    faces_before = list(itertools.accumulate((shape_map(part.solid, S.TopAbs_FACE).Size() for part in parts), initial=0))
+    progress.stage("meshing", total=faces_before[-1], parts=len(parts))
+    for k, (part, writer) in enumerate(zip(parts, writers)):
+        writer.mesh(part.solid, lambda done, k=k: progress.advance(faces_before[k] + done, part=k + 1))
+    progress.stage("writing", total=faces_before[-1], parts=len(parts))
     bodies: list[tuple[_Part, PartWriter]] = []
-    for part in parts:
-        merged = merge_faces(part.solid) if options.merge_faces else Merged(part.solid, 0, 0)
+    for k, (part, writer, merged) in enumerate(zip(parts, writers, joined)):
         if merged.error:
             warnings.append(f'the faces of part "{part.label}" that lie on one surface could not be joined '
                             f'({merged.error}): they are imported as the file splits them')
-        part.solid = merged.shape
-        size = size_of(part.solid)
-        writer = PartWriter(out, counters, max(size * options.relative_deflection, 1e-6),
-                            options.angular_deflection, options.parallel)
         object_term = out.local(part.local)
         # the object first, then its shape
         compound = out.local(counters.next("Compound"))
         out.block(object_term, "smerobotics:Part", [("rdfs:label", string(part.label)), ("smerobotics:shape", compound)])
-        writer.write(part.solid, part.closed, compound)
+        writer.write(part.solid, part.closed, compound, lambda done, k=k: progress.advance(faces_before[k] + done, part=k + 1))
         writer.stats.merged_faces = merged.merged
         bodies.append((part, writer))
         summaries.append(PartSummary(namespace + part.local, part.label, writer.stats))

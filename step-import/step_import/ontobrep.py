@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from typing import Callable
 
-from OCP.BRep import BRep_Tool
+from OCP.BRep import BRep_Builder, BRep_Tool
 from OCP.BRepBndLib import BRepBndLib
 from OCP.BRepGProp import BRepGProp
 from OCP.BRepMesh import BRepMesh_IncrementalMesh
@@ -24,7 +25,7 @@ from OCP.IMeshTools import IMeshTools_MeshAlgoType, IMeshTools_Parameters
 from OCP.TopAbs import TopAbs_Orientation, TopAbs_ShapeEnum
 from OCP.TopExp import TopExp, TopExp_Explorer
 from OCP.TopLoc import TopLoc_Location
-from OCP.TopoDS import TopoDS, TopoDS_Shape
+from OCP.TopoDS import TopoDS, TopoDS_Compound, TopoDS_Shape
 from OCP.collections import IndexedMap_TopoDS_Shape_TopTools_ShapeMapHasher as ShapeMap
 
 from . import curves, surfaces
@@ -32,6 +33,10 @@ from .turtle import TurtleWriter, double, boolean
 
 S = TopAbs_ShapeEnum
 CONTAINS_PER_LINE = 8
+# BRepMesh runs on at least this many faces at a time and at most this many times per part:
+# enough steps for a progress bar, few enough calls that the batches cost nothing measurable
+MESH_BATCH_FACES = 50
+MESH_BATCHES = 50
 
 
 class Counters:
@@ -140,15 +145,29 @@ class PartWriter:
         return term
 
     # ------------------------------------------------------------------ the part
-    def write(self, solid: TopoDS_Shape, closed: bool, compound: str) -> None:
-        """Writes the solid (an OpenCascade solid, or a stand-in holding an open shell when
-        ``closed`` is False) as the compound ``compound``."""
-        flipped = closed and is_inside_out(solid)
+    def mesh(self, solid: TopoDS_Shape, on_faces: Callable[[int], None] = lambda done: None) -> None:
+        """Triangulates the solid's faces with BRepMesh, in batches of faces so that ``on_faces``
+        can tell how many are done. BRepMesh meshes an edge that an earlier batch meshed with the
+        nodes it has, so the triangles are those of meshing the solid at once; the batches depend
+        on the face count only, so the same file still gives the same document."""
         BRepTools.Clean_s(solid)  # a mesh carried by the file would not follow our deflection
         started = time.perf_counter()
-        BRepMesh_IncrementalMesh(solid, mesh_parameters(self.linear, self.angular, self.parallel))
+        parameters = mesh_parameters(self.linear, self.angular, self.parallel)
+        faces = shape_map(solid, S.TopAbs_FACE)
+        n = faces.Size()
+        batch = max(MESH_BATCH_FACES, -(-n // MESH_BATCHES))
+        for first in range(1, n + 1, batch):
+            last = min(n, first + batch - 1)
+            BRepMesh_IncrementalMesh(_compound_of(faces, first, last), parameters)
+            on_faces(last)
         self.stats.mesh_seconds = time.perf_counter() - started
 
+    def write(self, solid: TopoDS_Shape, closed: bool, compound: str,
+              on_faces: Callable[[int], None] = lambda done: None) -> None:
+        """Writes the solid (an OpenCascade solid, or a stand-in holding an open shell when
+        ``closed`` is False), meshed by ``mesh``, as the compound ``compound``; ``on_faces``
+        hears how many of its faces are written."""
+        flipped = closed and is_inside_out(solid)
         shells = shape_map(solid, S.TopAbs_SHELL)
         faces = shape_map(solid, S.TopAbs_FACE)
         wires = shape_map(solid, S.TopAbs_WIRE)
@@ -176,6 +195,7 @@ class PartWriter:
 
         for i in range(1, faces.Size() + 1):
             self._face(TopoDS.Face(faces.FindKey(i)), face_terms[i - 1], flipped, wires, wire_terms, edges, edge_terms)
+            on_faces(i)
         for i in range(1, edges.Size() + 1):
             if i not in degenerate:
                 self._edge(TopoDS.Edge(edges.FindKey(i)), edge_terms[i - 1], vertices, vertex_terms)
@@ -309,6 +329,16 @@ class PartWriter:
 def _polyline(points) -> str:
     from .turtle import num
     return '"' + " ".join(f"{num(p[0])} {num(p[1])} {num(p[2])}" for p in points) + '"'
+
+
+def _compound_of(faces: ShapeMap, first: int, last: int) -> TopoDS_Compound:
+    """The faces ``first`` to ``last`` (1-based, inclusive) of an indexed map, as one shape."""
+    builder = BRep_Builder()
+    compound = TopoDS_Compound()
+    builder.MakeCompound(compound)
+    for i in range(first, last + 1):
+        builder.Add(compound, faces.FindKey(i))
+    return compound
 
 
 def _explore(shape: TopoDS_Shape, kind):

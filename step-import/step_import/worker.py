@@ -4,11 +4,18 @@ Importing OpenCascade takes seconds; a worker that stays up answers a file in th
 its conversion. The protocol, one request at a time, on standard input and output:
 
   request:  one JSON line {"length": N, "name": "…", "fileName": "…", "relativeDeflection": r, "angularDeflection": a,
-            "format": "turtle"|"binary"} then N bytes of STEP
+            "format": "turtle"|"binary", "progress": true|false} then N bytes of STEP
+  progress: with "progress": true, while converting, JSON lines
+            {"progress": {"stage": "reading"|"joining faces"|"meshing"|"writing", "part": i, "parts": n,
+            "done": k, "total": m}} (step_import/progress.py: part, parts, done and total where known; done and
+            total count faces; one line as each stage begins and ends, between them at most five a second)
   answer:   one JSON line {"ok": true, "length": M, "mediaType": "text/turtle"|"application/x-binary-rdf",
             "warnings": [...], "report": [...], "namespace": "…", "parts": [{"iri", "label", "faces", "mergedFaces"}], "seconds": s,
             "timings": {"read", "mesh", "write"}} then M bytes of UTF-8 Turtle or binary RDF,
             or {"ok": false, "kind": "input"|"internal", "error": "…"} (input: the file is refused)
+
+A client that does not ask for progress gets none: the answer is then the first line after its
+request, as before there was progress; one that asks skips the lines with a "progress" key.
 
 The first line the worker writes is {"ready": true} once it has converted a small part of
 its own (so that the first real file does not pay for loading libraries). End of input ends it.
@@ -42,6 +49,7 @@ def _answer(out, header: dict, body: bytes = b"") -> None:
 
 def serve(inp, out) -> None:
     from . import Options, StepImportError, convert, samples
+    from .progress import Progress
     convert(samples.write_step([("warm-up", samples.shaft_shape())]))
     # the libraries' objects live as long as the worker: later collections need not walk them (~5 % of a file)
     gc.collect()
@@ -65,7 +73,8 @@ def serve(inp, out) -> None:
             if request.get("angularDeflection") is not None:
                 options.angular_deflection = float(request["angularDeflection"])
             options.binary = request.get("format") == "binary"
-            result = convert(data, request.get("name"), options, file_name=request.get("fileName"))
+            progress = Progress(lambda state: _answer(out, {"progress": state})) if request.get("progress") else None
+            result = convert(data, request.get("name"), options, file_name=request.get("fileName"), progress=progress)
         except StepImportError as e:
             _answer(out, {"ok": False, "kind": "input", "error": str(e)})
             continue
