@@ -92,6 +92,8 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
             info.repositories(ex);
         } else if (path.equals(StepImportHandler.PATH)) {
             stepImport.handle(ex);
+        } else if (path.equals(StepImportHandler.PROGRESS_PATH)) {
+            stepImport.progress(ex);
         } else if (path.equals(GraspExportHandler.PATH)) {
             graspExport.handle(ex);
         } else if (path.equals(REPO)) {

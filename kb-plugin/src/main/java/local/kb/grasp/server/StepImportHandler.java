@@ -20,8 +20,10 @@ import java.util.concurrent.TimeUnit;
  *
  * <p>Query parameters: {@code name} (the part's label; an assembly's, with one part per solid),
  * {@code file} (the uploaded file's name: the label of parts whose STEP product name names
- * nothing, such as "(Unsaved)" or a translator's name), {@code deflection} (mesh deflection as a fraction of each part's size, default 0.001) and
- * {@code angularDeflection} (radians, default 0.1). Answer headers: {@code X-Import-Warnings}
+ * nothing, such as "(Unsaved)" or a translator's name), {@code deflection} (mesh deflection as a fraction of each part's size, default 0.001),
+ * {@code angularDeflection} (radians, default 0.1) and {@code progress} (a random id the client
+ * names this conversion with, to follow it on {@code GET /import/step/progress?id=<id>},
+ * {@link #progress}). Answer headers: {@code X-Import-Warnings}
  * (a JSON array of sentences, ASCII, e.g. faces OpenCascade could not triangulate),
  * {@code X-Import-Report} (the same, for what the conversion did: faces on one surface joined,
  * free-form surfaces recognised),
@@ -32,6 +34,7 @@ import java.util.concurrent.TimeUnit;
  */
 final class StepImportHandler implements AutoCloseable {
     static final String PATH = "/import/step";
+    static final String PROGRESS_PATH = PATH + "/progress";
     static final Set<String> MEDIA_TYPES = Set.of("model/step", "application/step", "application/octet-stream");
     /** Turtle first: the default, for people and the command line; binary RDF when the client asks for it. */
     private static final List<ContentNegotiation.Offer<String>> FORMATS = List.of(
@@ -42,6 +45,7 @@ final class StepImportHandler implements AutoCloseable {
     private final StoreConfig config;
     private final StepImportConfig stepConfig;
     private final StepWorker worker;
+    private final ConversionProgress progress = new ConversionProgress();
 
     StepImportHandler(StoreConfig config, StepImportConfig stepConfig) {
         this.config = config;
@@ -56,6 +60,20 @@ final class StepImportHandler implements AutoCloseable {
         if (stepConfig.mode() == StepImportConfig.Mode.OFF) {
             throw new ApiException(503, "the STEP import is switched off on this server (STEP_IMPORT=off)");
         }
+        Params params = new Params(Exchanges.queryParams(ex));
+        String id = params.first("progress");
+        // named before the body is read: a client polling while its file still arrives sees it arrive
+        ConversionProgress.Tracker tracker = id == null ? null : progress.start(ConversionProgress.checkId("progress", id));
+        try {
+            convert(ex, params, deadline, tracker == null ? ConversionProgress.Listener.NONE : tracker);
+            if (tracker != null) tracker.finished(true);
+        } catch (IOException | RuntimeException e) {
+            if (tracker != null) tracker.finished(false);
+            throw e;
+        }
+    }
+
+    private void convert(HttpExchange ex, Params params, long deadline, ConversionProgress.Listener listener) throws IOException {
         byte[] step = Exchanges.readBody(ex, config.maxBodyBytes()); // read first: the client then sees the answer
         String type = Exchanges.mediaType(ex);
         if (!MEDIA_TYPES.contains(type)) {
@@ -63,7 +81,6 @@ final class StepImportHandler implements AutoCloseable {
                     + "application/step or application/octet-stream" + (type.isEmpty() ? "" : " (not " + type + ")"));
         }
         if (step.length == 0) throw ApiException.badRequest("the STEP file is empty (0 bytes): nothing to convert (the file goes as the request body)");
-        Params params = new Params(Exchanges.queryParams(ex));
         ObjectNode options = JsonNodeFactory.instance.objectNode();
         String name = params.first("name");
         if (name != null && !name.isBlank()) options.put("name", name.trim());
@@ -75,7 +92,7 @@ final class StepImportHandler implements AutoCloseable {
         // a client that accepts neither (e.g. only JSON, for errors) gets Turtle, as before there was a choice
         String accept = ex.getRequestHeaders().getFirst("Accept");
         options.put("format", ContentNegotiation.choose(accept, FORMATS).orElse(FORMATS.get(0)).value());
-        StepWorker.Conversion result = worker.convert(step, options, deadline, config.queryTimeoutSeconds());
+        StepWorker.Conversion result = worker.convert(step, options, deadline, config.queryTimeoutSeconds(), listener);
         var headers = ex.getResponseHeaders();
         headers.set("X-Import-Warnings", ASCII_JSON.writeValueAsString(result.warnings()));
         headers.set("X-Import-Report", ASCII_JSON.writeValueAsString(result.report()));
@@ -90,6 +107,26 @@ final class StepImportHandler implements AutoCloseable {
         headers.set("Vary", "Accept");
         String answerType = result.mediaType().equals("text/turtle") ? "text/turtle; charset=UTF-8" : result.mediaType();
         Exchanges.send(ex, 200, answerType, result.document());
+    }
+
+    /**
+     * {@code GET /import/step/progress?id=<id>}: how far the conversion named {@code id} is
+     * ({@link ConversionProgress}), as JSON. An id the server holds nothing under (its POST has not
+     * arrived yet, or it was forgotten) is {@code {"stage": "waiting", "queued": false}}: the GUI's
+     * first poll may overtake its own POST, and a 404 there would show as a failed request.
+     */
+    void progress(HttpExchange ex) throws IOException {
+        String method = ex.getRequestMethod();
+        if (!method.equals("GET") && !method.equals("HEAD")) throw ApiException.methodNotAllowed(method);
+        String id = ConversionProgress.checkId("id", new Params(Exchanges.queryParams(ex)).first("id"));
+        ObjectNode json = progress.find(id).map(s -> s.toJson(progress.now())).orElseGet(() -> {
+            ObjectNode waiting = JsonNodeFactory.instance.objectNode();
+            waiting.put("stage", "waiting");
+            waiting.put("queued", false);
+            return waiting;
+        });
+        ex.getResponseHeaders().set("Cache-Control", "no-store");
+        Exchanges.send(ex, 200, "application/json", ASCII_JSON.writeValueAsBytes(json));
     }
 
     private static void putNumber(ObjectNode options, Params params, String parameter, String field) {

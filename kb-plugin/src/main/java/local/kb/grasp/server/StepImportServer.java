@@ -10,7 +10,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 
 /**
- * {@code POST /import/step} on its own, without a store: for deployments where the knowledge base
+ * {@code POST /import/step} (and its {@code GET /import/step/progress}) on its own, without a store: for deployments where the knowledge base
  * is a stock RDF4J Server (or GraphDB), which cannot run the Python converter (docs/deploy.md).
  * The same handler and worker as the embedded server, configured the same way: PORT (default
  * 7201 here), HOST, QUERY_TIMEOUT_SECONDS, MAX_BODY_BYTES, CORS_ORIGINS (the GUI's origin, which
@@ -51,13 +51,16 @@ public final class StepImportServer implements AutoCloseable {
             boolean cors = origin != null && (config.corsOrigins().contains(origin) || config.corsOrigins().contains("*"));
             if (cors) ex.getResponseHeaders().set("Access-Control-Allow-Origin", origin);
             String path = ex.getRequestURI().getPath();
-            if (!path.equals(StepImportHandler.PATH)) {
-                throw ApiException.notFound("this service answers POST " + StepImportHandler.PATH + " only");
+            boolean progress = path.equals(StepImportHandler.PROGRESS_PATH);
+            if (!path.equals(StepImportHandler.PATH) && !progress) {
+                throw ApiException.notFound("this service answers POST " + StepImportHandler.PATH + " and GET "
+                        + StepImportHandler.PROGRESS_PATH + " only");
             }
             if (ex.getRequestMethod().equals("OPTIONS")) {
-                ex.getResponseHeaders().set("Allow", "POST, OPTIONS");
+                String methods = progress ? "GET, HEAD, OPTIONS" : "POST, OPTIONS";
+                ex.getResponseHeaders().set("Allow", methods);
                 if (cors) {
-                    ex.getResponseHeaders().set("Access-Control-Allow-Methods", "POST, OPTIONS");
+                    ex.getResponseHeaders().set("Access-Control-Allow-Methods", methods);
                     String asked = ex.getRequestHeaders().getFirst("Access-Control-Request-Headers");
                     ex.getResponseHeaders().set("Access-Control-Allow-Headers", asked != null ? asked : "Content-Type, Accept");
                     ex.getResponseHeaders().set("Access-Control-Max-Age", "600");
@@ -65,7 +68,8 @@ public final class StepImportServer implements AutoCloseable {
                 Exchanges.noContent(ex, 204);
                 return;
             }
-            handler.handle(ex);
+            if (progress) handler.progress(ex);
+            else handler.handle(ex);
         } catch (Throwable t) {
             ErrorResponses.send(ex, ErrorResponses.toApi(t, config.queryTimeoutSeconds()));
         } finally {

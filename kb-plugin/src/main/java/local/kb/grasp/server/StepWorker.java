@@ -85,14 +85,20 @@ final class StepWorker implements AutoCloseable {
     }
 
     /**
-     * Converts one STEP file. {@code options} are the request's extra fields (name, deflections).
-     * Throws ApiException: 400 for a file the converter refuses, 503 when the deadline passes or
-     * the converter cannot run, 500 when it fails or dies.
+     * Converts one STEP file. {@code options} are the request's extra fields (name, deflections);
+     * {@code progress} hears the file wait, the worker start and the worker's stages. Throws
+     * ApiException: 400 for a file the converter refuses, 503 when the deadline passes or the
+     * converter cannot run, 500 when it fails or dies.
      */
-    Conversion convert(byte[] step, ObjectNode options, long deadlineNanos, int limitSeconds) {
+    Conversion convert(byte[] step, ObjectNode options, long deadlineNanos, int limitSeconds, ConversionProgress.Listener progress) {
         boolean locked;
         try {
-            locked = lock.tryLock(Math.max(0, deadlineNanos - System.nanoTime()), TimeUnit.NANOSECONDS);
+            // tryLock(0, …), not tryLock(): a file that arrives as the worker gets free must not jump the queue
+            locked = lock.tryLock(0, TimeUnit.NANOSECONDS);
+            if (!locked) {
+                progress.queued();
+                locked = lock.tryLock(Math.max(0, deadlineNanos - System.nanoTime()), TimeUnit.NANOSECONDS);
+            }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new ApiException(503, "interrupted while waiting for the STEP converter");
@@ -104,11 +110,13 @@ final class StepWorker implements AutoCloseable {
         try {
             // a worker that has to start first (the first file, or after a failure) gets its start-up
             // time on top: the limit is for converting the file, not for loading OpenCascade
+            if (pid() < 0) progress.starting();
             if (ensureReady(Math.max(deadlineNanos, System.nanoTime() + TimeUnit.SECONDS.toNanos(START_SECONDS)))) {
                 deadlineNanos = System.nanoTime() + TimeUnit.SECONDS.toNanos(limitSeconds);
             }
             ObjectNode request = options.deepCopy();
             request.put("length", step.length);
+            if (progress != ConversionProgress.Listener.NONE) request.put("progress", true);
             byte[] header = (JSON.writeValueAsString(request) + "\n").getBytes(StandardCharsets.UTF_8);
             InputStream in = fromWorker;
             OutputStream out = toWorker;
@@ -116,7 +124,7 @@ final class StepWorker implements AutoCloseable {
                 out.write(header);
                 out.write(step);
                 out.flush();
-                return readAnswer(in);
+                return readAnswer(in, progress);
             });
             Answer a;
             try {
@@ -280,8 +288,13 @@ final class StepWorker implements AutoCloseable {
         }
     }
 
-    private static Answer readAnswer(InputStream in) throws IOException {
+    /** The worker's answer, after the progress lines it sends first when asked to (told to {@code progress}). */
+    private static Answer readAnswer(InputStream in, ConversionProgress.Listener progress) throws IOException {
         JsonNode header = JSON.readTree(readLine(in));
+        while (header.has("progress")) {
+            progress.converting(header.get("progress"));
+            header = JSON.readTree(readLine(in));
+        }
         if (!header.path("ok").asBoolean(false)) return new Answer(header, new byte[0]);
         long length = header.path("length").asLong(-1);
         if (length < 0 || length > Integer.MAX_VALUE - 16) {

@@ -50,9 +50,31 @@ final class StepSamples {
         return f;
     }
 
+    /** A benchmark part of step_import.samples (e.g. "bench-bsplines-160.step"), made on first use. */
+    static synchronized Path benchFile(String name) {
+        Path f = file("block.step").resolveSibling(name);
+        if (Files.isRegularFile(f)) return f;
+        StepImportConfig config = config();
+        String script = "import sys\nfrom step_import import samples\nfrom step_import.quiet import claim_stdout\nclaim_stdout()\n"
+                + "open(sys.argv[2], 'wb').write(samples.BENCH_PARTS[sys.argv[1]]())\n";
+        try {
+            Process p = new ProcessBuilder(config.python().toString(), "-c", script, name, f.toString())
+                    .directory(config.directory().toFile()).redirectErrorStream(true)
+                    .redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+            if (!p.waitFor(300, TimeUnit.SECONDS) || p.exitValue() != 0) fail("making the benchmark part " + name + " failed");
+            f.toFile().deleteOnExit();
+        } catch (IOException e) {
+            fail("cannot make the benchmark part " + name + ": " + e.getMessage());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            fail("interrupted");
+        }
+        return f;
+    }
+
     static byte[] bytes(String name) {
         try {
-            return Files.readAllBytes(file(name));
+            return Files.readAllBytes(name.startsWith("bench-") ? benchFile(name) : file(name));
         } catch (IOException e) {
             throw new IllegalStateException(e);
         }
