@@ -2,12 +2,14 @@
 // upload path. The files are made by OpenCascade (step_import.samples, e2e/global-setup.ts); the
 // expected conditions and matches are worked out by hand from their geometry (samples.py), as in
 // kb-plugin's StepImportEndpointTest.
+import { readFileSync, rmSync } from 'node:fs';
+import { join } from 'node:path';
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { canvasStats, pixelStats } from './pixels';
 // @ts-expect-error plain JavaScript module, shared with bench/bench.mjs
-import { startStepImportService } from './server.mjs';
-import { SCHUNK, annotate, deleteStepFile, demoStep, partsOfStepFile, stepSample, storeSize } from './store';
+import { makeStepSamples, startStepImportService } from './server.mjs';
+import { SCHUNK, annotate, deleteParts, deleteStepFile, demoStep, partsInNamespace, partsOfStepFile, stepSample, storeSize } from './store';
 import { rendered } from './view';
 
 const base = () => process.env['E2E_BASE_URL']!;
@@ -32,11 +34,14 @@ async function recordProgress(page: Page) {
   return () => page.evaluate(() => (window as unknown as { progressTexts: string[] }).progressTexts);
 }
 
-/** The stage names in the order they were shown ("Step 2 of 4: Uploading… 40 %" → "2/4 Uploading"). */
+/**
+ * The stage names in the order they were shown ("Step 2 of 4: Uploading… 40 %" → "2/4 Uploading"; the
+ * converter's words after " — " are not the stage's name).
+ */
 function stages(texts: string[]): string[] {
   const out: string[] = [];
   for (const t of texts) {
-    const m = /Step (\d) of (\d): ([^…]+)…/.exec(t);
+    const m = /Step (\d) of (\d): (.+?)(?:…| — )/.exec(t);
     const s = m ? `${m[1]}/${m[2]} ${m[3]}` : '';
     if (s && out.at(-1) !== s) out.push(s);
   }
@@ -133,6 +138,67 @@ test('STEP upload: a block with a hole and a pocket is converted, drawn, annotat
   expect(errors).toEqual([]);
   expect(failed).toEqual([]);
   await deleteStepFile(step);
+});
+
+test('a large STEP file: the converter says what it does and how far, with a bar; the upload ends as before', async ({ page }) => {
+  // 38 plates of 106 faces each (38 parts): OpenCascade reads it for seconds, then meshing and writing its
+  // 4,028 faces take ~2 s more, counted, which the GUI's polls (every 0.5 s) cannot miss
+  const dir: string = makeStepSamples(['bench-spread-4028.step']);
+  const step = readFileSync(join(dir, 'bench-spread-4028.step'));
+  rmSync(dir, { recursive: true, force: true });
+  const failed: string[] = [];
+  page.on('requestfailed', (r) => failed.push(`${r.method()} ${r.url()}: ${r.failure()?.errorText}`));
+  const consoleErrors: string[] = [];
+  page.on('console', (m) => m.type() === 'error' && consoleErrors.push(m.text()));
+  const polls: number[] = [];
+  let namespace = '';
+  page.on('response', (r) => {
+    if (r.url().includes('/import/step/progress?')) polls.push(r.status());
+    else if (r.url().includes('/import/step?')) namespace = r.headers()['x-import-namespace'] ?? '';
+  });
+  await page.goto(base() + '/parts');
+  await expect(rows(page).first()).toBeVisible();
+  const n = await rows(page).count();
+  // every text of the progress line, with whether it had a bar and the bar's value then
+  await page.evaluate(() => {
+    const seen: { text: string; bar: number | null }[] = ((window as unknown as { shown: typeof seen }).shown = []);
+    new MutationObserver(() => {
+      const line = document.querySelector('[data-testid=upload-progress]');
+      const text = line?.textContent?.replace(/\s+/g, ' ').trim();
+      const bar = line?.querySelector<HTMLProgressElement>('[data-testid=conversion-progress]');
+      if (text && seen.at(-1)?.text !== text) seen.push({ text, bar: bar ? bar.value : null });
+    }).observe(document.body, { subtree: true, childList: true, characterData: true, attributes: true });
+  });
+  await chooseFile(page, 'plates.step', step);
+  const done = page.getByTestId('upload-done');
+  await expect(done).toContainText('plates.step: added', { timeout: 120_000 });
+  await expect(done).toContainText('(38 parts, highlighted in the list)');
+  const shown = await page.evaluate(() => (window as unknown as { shown: { text: string; bar: number | null }[] }).shown);
+  const converting = 'Step 1 of 4: Converting the STEP file to OntoBREP';
+  // the converter's own stage, in its words
+  expect(shown.some((s) => s.text.startsWith(`${converting} — reading the STEP file`)), JSON.stringify(shown)).toBe(true);
+  // and its counts, with the bar at their share
+  const counted = shown.filter((s) => new RegExp(`^${converting} — (joining|meshing|writing) faces [\\d,]+ of 4,028 \\(\\d+ %\\), part \\d+ of 38`).test(s.text));
+  expect(counted.length, JSON.stringify(shown)).toBeGreaterThan(0);
+  for (const s of counted) {
+    const [through, total] = /faces ([\d,]+) of ([\d,]+)/.exec(s.text)!.slice(1).map((count) => Number(count.replace(/,/g, '')));
+    expect(s.bar, s.text).toBeCloseTo(through / total, 6);
+  }
+  // the upload's stages as before
+  expect(stages(shown.map((s) => s.text))).toEqual([`1/4 Converting the STEP file to OntoBREP`, '2/4 Uploading',
+    '3/4 Checking the file for OntoBREP parts', '4/4 Adding the part to the store']);
+  // the polls answered, none failed, nothing in the console
+  expect(polls.length).toBeGreaterThan(0);
+  expect(polls.every((status) => status === 200), String(polls)).toBe(true);
+  expect(failed).toEqual([]);
+  expect(consoleErrors).toEqual([]);
+  await expect(rows(page)).toHaveCount(n + 38);
+  const polled = polls.length;
+  expect(namespace).not.toBe('');
+  await deleteParts([...(await partsInNamespace(namespace)).keys()]);
+  expect((await partsInNamespace(namespace)).size).toBe(0);
+  // the polling ended with the conversion: none while the list was checked and the parts deleted
+  expect(polls.length).toBe(polled);
 });
 
 test('bad STEP files: a readable error, nothing stored; an unreachable import points to Settings', async ({ page }) => {

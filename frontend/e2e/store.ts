@@ -48,7 +48,13 @@ export async function addDemoCopy(file: string, demoName: string, name: string, 
 }
 
 export async function deletePart(iri: string): Promise<void> {
-  await update(sparql('parts/delete.ru').replace(/VALUES \?object \{\s*\}/g, `VALUES ?object { <${iri}> }`));
+  await deleteParts([iri]);
+}
+
+/** Several parts in one update (a STEP file of many parts). */
+export async function deleteParts(iris: string[]): Promise<void> {
+  const values = iris.map((iri) => `<${iri}>`).join(' ');
+  await update(sparql('parts/delete.ru').replace(/VALUES \?object \{\s*\}/g, `VALUES ?object { ${values} }`));
 }
 
 /** Sets exactly these faces of the part noGrasp (annotation/no-grasp.ru). */
@@ -102,7 +108,12 @@ export async function stepNamespace(step: Buffer): Promise<string> {
 
 /** The parts stored from a STEP file (by its namespace): IRI → label. */
 export async function partsOfStepFile(step: Buffer): Promise<Map<string, string>> {
-  const query = sparql('parts/in-namespace.rq') + `\nVALUES ?namespace { "${await stepNamespace(step)}" }\n`;
+  return partsInNamespace(await stepNamespace(step));
+}
+
+/** The parts whose shape lives in a converted file's namespace (X-Import-Namespace): IRI → label. */
+export async function partsInNamespace(namespace: string): Promise<Map<string, string>> {
+  const query = sparql('parts/in-namespace.rq') + `\nVALUES ?namespace { "${namespace}" }\n`;
   const r = await fetch(base() + '/repositories/kb', { method: 'POST',
     headers: { 'Content-Type': 'application/x-www-form-urlencoded', Accept: 'application/sparql-results+json' }, body: new URLSearchParams({ query }) });
   if (!r.ok) throw new Error(`in-namespace.rq: ${r.status} ${await r.text()}`);

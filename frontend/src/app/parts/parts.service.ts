@@ -3,6 +3,7 @@ import { KbError, endPosition } from '../sparql/kb-error';
 import { KnowledgeBase } from '../sparql/knowledge-base.service';
 import { QueryFiles } from '../sparql/query-files.service';
 import { SparqlResults, appendValues, bool, fillValues, iri, literal, localName, num, replaceIri, str } from '../sparql/sparql-text';
+import { ConversionState, describeConversion } from '../step-import/conversion-progress';
 import { isStepFile } from '../step-import/step-answer';
 import { StepImport } from '../step-import/step-import.service';
 
@@ -48,6 +49,8 @@ export interface UploadProgress {
   step: number;
   steps: number;
   fraction?: number;
+  /** what the stage is doing, in words, where its server says ("meshing faces 1,200 of 4,800 (25 %)") */
+  detail?: string;
 }
 
 /** RDF ready to send: what a conversion stage (e.g. STEP → OntoBREP Turtle) hands to the upload. */
@@ -133,13 +136,14 @@ export class PartsService {
   /**
    * The RDF to upload: a STEP file (.step/.stp, any case) converted to OntoBREP by the
    * STEP import, RDF files as they are (by extension). `onSent`: how much of a STEP file has
-   * reached the converter (0..1).
+   * reached the converter (0..1); `onConversion`: how far the converter is with it.
    */
-  async prepare(file: Blob, fileName: string, onSent?: (fraction: number) => void): Promise<PreparedFile> {
+  async prepare(file: Blob, fileName: string, onSent?: (fraction: number) => void,
+    onConversion?: (state: ConversionState) => void): Promise<PreparedFile> {
     // said before anything is sent: an empty file is a failed export or copy, not a file the store can tell anything about
     if (file.size === 0) throw new KbError('the file is empty (0 bytes): export it from the CAD system again, or choose another file', 400);
     if (isStepFile(fileName)) {
-      const converted = await this.stepImport.convert(file, onSent);
+      const converted = await this.stepImport.convert(file, onSent, onConversion);
       return { body: converted.rdf, contentType: converted.contentType, fileName, warnings: converted.warnings, report: converted.report,
         namespace: converted.namespace || undefined };
     }
@@ -166,14 +170,18 @@ export class PartsService {
   async upload(file: Blob, fileName: string, onProgress: (p: UploadProgress) => void, options: { replace?: boolean; prepared?: PreparedFile } = {}): Promise<UploadResult> {
     const steps = options.replace ? 5 : 4;
     let step = 0;
-    const stage = (name: string, fraction?: number, advance = true) => {
+    const stage = (name: string, fraction?: number, advance = true, detail?: string) => {
       if (advance) step += 1;
-      onProgress({ stage: name, step, steps, fraction });
+      onProgress({ stage: name, step, steps, fraction, detail });
     };
     const first = options.prepared ? 'Reading the converted file' : firstStage(fileName);
     stage(first);
+    const converting = (state: ConversionState) => {
+      const text = describeConversion(state);
+      stage(first, text?.fraction, false, text?.detail);
+    };
     // a file refused as already stored comes back with its conversion: "Replace" does not convert it again
-    const prepared = options.prepared ?? await this.prepare(file, fileName, (f) => stage(first, f < 1 ? f : undefined, false));
+    const prepared = options.prepared ?? await this.prepare(file, fileName, (f) => stage(first, f < 1 ? f : undefined, false), converting);
     const warnings = prepared.warnings;
     const sameFile = prepared.namespace ? await this.inNamespace(prepared.namespace) : [];
     if (sameFile.length && !options.replace) return { status: 'exists', parts: sameFile, existing: sameFile, warnings, prepared };

@@ -1,5 +1,6 @@
 import { Injectable, inject } from '@angular/core';
 import { SettingsService } from '../sparql/settings.service';
+import { ConversionState, newConversionId, progressUrl, readConversionState } from './conversion-progress';
 import { StepImportError, StepImportInfo, readImportHeaders, stepImportError } from './step-answer';
 
 /** A converted STEP file: its parts as OntoBREP RDF, stored nowhere yet. */
@@ -22,6 +23,30 @@ const ACCEPT = 'application/x-binary-rdf, text/turtle;q=0.9, application/json;q=
  */
 const TIMEOUT_MS = 600_000;
 
+/** How often the conversion's progress is asked for while it runs. */
+const POLL_MS = 500;
+
+/**
+ * Polls the conversion's progress until `answered()`. Stops for good on an answer that is no state
+ * (a 404 of a server without progress, another service) or when the server cannot be reached; a
+ * poll in flight when the conversion is answered is let finish (aborting it would show as a failed
+ * request) and its state dropped.
+ */
+async function followConversion(url: string, onState: (state: ConversionState) => void, answered: () => boolean): Promise<void> {
+  while (!answered()) {
+    let state: ConversionState | undefined;
+    try {
+      const r = await fetch(url, { headers: { Accept: 'application/json' }, cache: 'no-store' });
+      state = r.ok ? readConversionState(await r.json().catch(() => undefined)) : undefined;
+    } catch {
+      return;
+    }
+    if (!state || answered()) return;
+    onState(state);
+    await new Promise((resolve) => setTimeout(resolve, POLL_MS));
+  }
+}
+
 /** The STEP import (POST /import/step): a STEP file in, its parts as OntoBREP out. Stores nothing. */
 @Injectable({ providedIn: 'root' })
 export class StepImport {
@@ -31,13 +56,19 @@ export class StepImport {
     return this.settings.stepImportUrl();
   }
 
-  /** `onSent`: the share of the file sent so far (0..1); the conversion follows. */
-  convert(file: Blob, onSent?: (fraction: number) => void): Promise<StepConversion> {
+  /**
+   * `onSent`: the share of the file sent so far (0..1); the conversion follows, and `onConversion`
+   * hears how far it is (polled while it runs, from a server that offers it).
+   */
+  convert(file: Blob, onSent?: (fraction: number) => void, onConversion?: (state: ConversionState) => void): Promise<StepConversion> {
     const url = this.url;
     // the file's name labels the parts whose STEP product name names nothing ("(Unsaved)", "Body")
     const name = file instanceof File ? file.name : '';
-    const target = name ? `${url}${url.includes('?') ? '&' : '?'}file=${encodeURIComponent(name)}` : url;
-    return new Promise((resolve, reject) => {
+    const id = newConversionId();
+    const query = [name ? `file=${encodeURIComponent(name)}` : '', onConversion ? `progress=${id}` : ''].filter(Boolean).join('&');
+    const target = query ? `${url}${url.includes('?') ? '&' : '?'}${query}` : url;
+    let answered = false;
+    const conversion = new Promise<StepConversion>((resolve, reject) => {
       const xhr = new XMLHttpRequest();
       xhr.open('POST', target);
       // browsers give .step files no type, or a wrong one: the endpoint wants it said
@@ -46,6 +77,8 @@ export class StepImport {
       xhr.responseType = 'blob';
       xhr.timeout = TIMEOUT_MS;
       xhr.upload.onprogress = (e) => e.lengthComputable && onSent?.(e.loaded / e.total);
+      // the file is there: from now on the converter has something to say
+      if (onConversion) xhr.upload.onload = () => void followConversion(progressUrl(url, id, location.href), onConversion, () => answered);
       xhr.onload = async () => {
         if (xhr.status >= 200 && xhr.status < 300) {
           const body = xhr.response as Blob;
@@ -59,6 +92,7 @@ export class StepImport {
       xhr.ontimeout = () => reject(new StepImportError(`The STEP import at ${url} gave no answer within ${TIMEOUT_MS / 1000} s`, 503, false));
       xhr.send(file);
     });
+    return conversion.finally(() => (answered = true));
   }
 
   /**
