@@ -62,7 +62,9 @@ final class ConversionProgress {
                 json.put("total", total);
                 json.put("fraction", total == 0 ? 1.0 : Math.min(1.0, (double) done / total));
             }
-            json.put("seconds", Math.round((nowNanos - startedNanos) / 1e8) / 10.0);
+            // a finished conversion took the time it took
+            long end = finished ? changedNanos : nowNanos;
+            json.put("seconds", Math.round((end - startedNanos) / 1e8) / 10.0);
             json.put("queued", stage.equals("queued"));
             return json;
         }
@@ -90,20 +92,24 @@ final class ConversionProgress {
         public void converting(JsonNode line) {
             String stage = line.path("stage").asText("");
             if (!WORKER_STAGE.matcher(stage).matches()) return;
-            State s = state;
-            state = new State(stage, line.path("part").asInt(0), line.path("parts").asInt(0), line.path("done").asLong(-1),
-                    line.path("total").asLong(-1), s.startedNanos(), clock.getAsLong(), false);
+            update(stage, line.path("part").asInt(0), line.path("parts").asInt(0), line.path("done").asLong(-1),
+                    line.path("total").asLong(-1), false);
         }
 
         /** The request has its answer: the file converted, or refused or failed. */
         void finished(boolean converted) {
-            State s = state;
-            state = new State(converted ? "done" : "failed", 0, 0, -1, -1, s.startedNanos(), clock.getAsLong(), true);
+            update(converted ? "done" : "failed", 0, 0, -1, -1, true);
         }
 
         private void stage(String name) {
+            update(name, 0, 0, -1, -1, false);
+        }
+
+        /** A line the worker sent before it was stopped may be read after the request failed: the end stays the end. */
+        private synchronized void update(String stage, int part, int parts, long done, long total, boolean finished) {
             State s = state;
-            state = new State(name, 0, 0, -1, -1, s.startedNanos(), clock.getAsLong(), false);
+            if (s.finished()) return;
+            state = new State(stage, part, parts, done, total, s.startedNanos(), clock.getAsLong(), finished);
         }
 
         State state() {

@@ -60,6 +60,19 @@ class ConversionProgressTest {
     }
 
     @Test
+    void theEndIsTheEndAndItsSecondsStop() {
+        ConversionProgress.Tracker t = registry.start(id(1));
+        now += TimeUnit.MILLISECONDS.toNanos(2500);
+        t.finished(false);
+        // a progress line of a worker stopped at the time limit, read after the request failed
+        t.converting(new com.fasterxml.jackson.databind.ObjectMapper().createObjectNode().put("stage", "writing"));
+        now += TimeUnit.SECONDS.toNanos(60);
+        ConversionProgress.State s = registry.find(id(1)).orElseThrow();
+        assertEquals("failed", s.stage());
+        assertEquals(2.5, s.toJson(now).get("seconds").asDouble());
+    }
+
+    @Test
     void idsAreShortTokensOfLettersDigitsAndDashes() {
         for (String good : new String[]{"abcdEFGH", "0123-4567-89ab", "x".repeat(64)}) {
             assertEquals(good, ConversionProgress.checkId("id", good));
