@@ -171,7 +171,7 @@ async function annotateEveryPart(page, kb, namespace, url) {
   for (const { iri } of parts) {
     const row = page.locator(`tr[data-part="${iri}"]`);
     await row.waitFor({ timeout: 60_000 });
-    if ((await row.locator('td').nth(2).textContent()).includes('yes')) continue;
+    if ((await row.locator('td[data-label=Annotated]').textContent()).includes('yes')) continue;
     await row.getByRole('link', { name: 'Annotate' }).click();
     await page.locator('app-part-viewer .viewer[data-rendered=true]').waitFor({ timeout: 120_000 });
     const a0 = performance.now();

@@ -48,7 +48,7 @@ test('6 · an upload leads on to the Annotator; a part already in the store is n
   await page.getByRole('button', { name: 'Replace the stored part' }).click();
   await expect(page.getByTestId('upload-done')).toContainText('added E2E upload six');
   await expect(rows(page)).toHaveCount(n + 1);
-  await expect(page.locator(`tr[data-part="${iri}"] td`).nth(1)).toHaveText('6');
+  await expect(page.locator(`tr[data-part="${iri}"] td[data-label=Faces]`)).toHaveText('6');
   await deletePart(iri);
 });
 

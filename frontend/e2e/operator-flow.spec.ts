@@ -179,7 +179,7 @@ test('upload a part, refuse broken and non-OntoBREP files, delete the part', asy
   await expect(rows).toHaveCount(n + 1);
   const row = page.locator('tr[data-part$="#E2ETestBox"]');
   await expect(row).toContainText('E2E test box');
-  await expect(row.locator('td').nth(1)).toHaveText('6');
+  await expect(row.locator('td[data-label=Faces]')).toHaveText('6');
   await page.screenshot({ path: `${shots}/9-uploaded.png` });
   // it renders
   await row.getByRole('link', { name: 'Annotate' }).click();

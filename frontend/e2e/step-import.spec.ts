@@ -78,7 +78,7 @@ test('STEP upload: a block with a hole and a pocket is converted, drawn, annotat
   await expect(rows(page)).toHaveCount(n + 1);
   const [iri] = [...(await partsOfStepFile(step)).keys()];
   // 12 faces: 11 planes and the bore
-  await expect(row(page, iri).locator('td').nth(1)).toHaveText('12');
+  await expect(row(page, iri).locator('td[data-label=Faces]')).toHaveText('12');
   await expect(row(page, iri)).toHaveClass(/fresh/);
   await expect(page.getByTestId('import-warnings')).toHaveCount(0);
   await expectAccessible(page, 'the part list after a STEP upload');
@@ -212,8 +212,8 @@ test('re-imports: the demo STEP file is refused with "replace" offered; an assem
   await expect(row(page, baseIri)).toHaveClass(/fresh/);
   await expect(row(page, pinIri)).toHaveClass(/fresh/);
   // the base is a 100 x 50 x 10 box, the pin a cylinder (3 faces)
-  await expect(row(page, baseIri).locator('td').nth(1)).toHaveText('6');
-  await expect(row(page, pinIri).locator('td').nth(1)).toHaveText('3');
+  await expect(row(page, baseIri).locator('td[data-label=Faces]')).toHaveText('6');
+  await expect(row(page, pinIri).locator('td[data-label=Faces]')).toHaveText('3');
   await expectAccessible(page, 'the part list after an assembly upload');
   await page.screenshot({ path: `${shots}/24-step-assembly.png` });
 
@@ -230,7 +230,7 @@ test('re-imports: the demo STEP file is refused with "replace" offered; an assem
     '4/5 Removing the stored version', '5/5 Adding the part to the store']);
   await expect(rows(page)).toHaveCount(n + 2);
   // replaced: the stored copy with its conditions is gone, the new one not annotated yet
-  await expect(row(page, baseIri).locator('td').nth(2)).toHaveText('no');
+  await expect(row(page, baseIri).locator('td[data-label=Annotated]')).toHaveText('no');
   await page.getByRole('link', { name: 'Next: mark the noGrasp faces of Base in the Annotator' }).click();
   await expect(page.getByTestId('crumb-part')).toHaveText('Base');
   await rendered(page);
@@ -265,7 +265,7 @@ test('a cylinder an exporter wrote in halves, named "(Unsaved)": one face, label
   await expect(page.getByTestId('upload-done')).toContainText('nema17-rod.step: added nema17-rod.');
   const [iri] = [...(await partsOfStepFile(step)).keys()];
   // the lateral face whole, the two discs whole: 3 faces
-  await expect(row(page, iri).locator('td').nth(1)).toHaveText('3');
+  await expect(row(page, iri).locator('td[data-label=Faces]')).toHaveText('3');
   const report = page.getByTestId('import-report');
   await expect(report).toContainText('The STEP import made nema17-rod.step as its designer drew it:');
   await expect(report.locator('li')).toHaveText(['nema17-rod: 3 faces of the file lay on one surface with others and were joined to them '
@@ -306,7 +306,7 @@ test('the STEP import as its own service (beside a stock RDF4J Server): its URL 
     await expect(rows(page)).toHaveCount(n + 1);
     const [iri] = [...(await partsOfStepFile(shaft)).keys()];
     // bottom and top annuli, the shaft, the cone, the bore
-    await expect(row(page, iri).locator('td').nth(1)).toHaveText('5');
+    await expect(row(page, iri).locator('td[data-label=Faces]')).toHaveText('5');
 
     // an import switched off (STEP_IMPORT=off): 503 with its reason, and the way to the setting
     await page.goto(base() + '/settings');

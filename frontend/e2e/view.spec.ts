@@ -311,7 +311,8 @@ test('17 · narrow screens: panels stack under 900 px with the view at least hal
   await expect(page.locator('tr[data-part]').first()).toBeVisible();
   expect(await page.evaluate(() => document.querySelector('main')!.scrollWidth)).toBeLessThanOrEqual(390);
   expect((await page.locator('[data-testid=parts-table]').boundingBox())!.width).toBeLessThanOrEqual(390);
-  expect(await page.locator('tr[data-part]').first().evaluate((e) => getComputedStyle(e).display)).toBe('block');
+  // a card: the part's picture on the left of what the columns say
+  expect(await page.locator('tr[data-part]').first().evaluate((e) => getComputedStyle(e).display)).toBe('grid');
   await expectAccessible(page, 'the part list at 390 px');
   for (const url of [annotator(b.iri), planner(b.iri, '?gripper=' + encodeURIComponent(SCHUNK))]) {
     await page.goto(url);

@@ -1,7 +1,11 @@
-import { ChangeDetectionStrategy, Component, ElementRef, OnInit, afterRenderEffect, computed, inject, signal, viewChild } from '@angular/core';
+import {
+  ChangeDetectionStrategy, Component, ElementRef, OnInit, afterRenderEffect, computed, inject, signal, viewChild,
+} from '@angular/core';
 import { RouterLink } from '@angular/router';
 import { StoreErrorComponent } from '../shared/store-error.component';
 import { isStepFile } from '../step-import/step-answer';
+import { CopyIriComponent } from './copy-iri.component';
+import { LibrarySection, addedShown, libraryRows, librarySections, sourceShown } from './library';
 import { PartSummary, PartsService, PreparedFile, UploadProgress, UploadedPart } from './parts.service';
 
 interface Duplicate {
@@ -27,7 +31,7 @@ interface Added {
 
 @Component({
   selector: 'app-parts',
-  imports: [RouterLink, StoreErrorComponent],
+  imports: [RouterLink, StoreErrorComponent, CopyIriComponent],
   changeDetection: ChangeDetectionStrategy.OnPush,
   templateUrl: './parts.component.html',
   styleUrl: './parts.component.css',
@@ -38,10 +42,13 @@ export class PartsComponent implements OnInit {
   protected readonly loading = signal(true);
   protected readonly listError = signal<unknown>(null);
   protected readonly search = signal('');
-  protected readonly filtered = computed(() => {
-    const q = this.search().trim().toLowerCase();
-    return this.parts().filter((p) => !q || p.label.toLowerCase().includes(q) || p.iri.toLowerCase().includes(q));
-  });
+  /** assemblies with their parts, and the parts of none, by name; what the search leaves */
+  protected readonly sections = computed<LibrarySection[]>(() => librarySections(this.parts(), this.search()));
+  /** assemblies the operator folded (a search unfolds them all) */
+  private readonly folded = signal<ReadonlySet<string>>(new Set());
+  protected readonly rowGroups = computed(() => libraryRows(this.sections(), this.folded(), !!this.search().trim()));
+  protected readonly sourceShown = sourceShown;
+  protected readonly addedShown = addedShown;
   protected readonly upload = signal<UploadProgress | null>(null);
   /** seconds in the current stage of an upload (a STEP conversion may take a while): ticks once a second */
   private readonly stageSince = signal(0);
@@ -50,6 +57,11 @@ export class PartsComponent implements OnInit {
   protected readonly uploadError = signal<{ fileName: string; error: unknown } | null>(null);
   protected readonly added = signal<Added | null>(null);
   protected readonly fresh = computed(() => new Set(this.added()?.iris ?? []));
+  /** the assemblies with a part the last upload added */
+  protected readonly freshAssemblies = computed(() => {
+    const fresh = this.fresh();
+    return new Set(this.parts().filter((p) => p.assembly && fresh.has(p.iri)).map((p) => p.assembly!.iri));
+  });
   protected readonly duplicate = signal<Duplicate | null>(null);
   protected readonly deleted = signal<string | null>(null);
   protected readonly toDelete = signal<PartSummary | null>(null);
@@ -62,6 +74,14 @@ export class PartsComponent implements OnInit {
   constructor() {
     // after an upload the way on is one key press away: the Annotator link takes the focus
     afterRenderEffect(() => this.next()?.nativeElement.focus());
+  }
+
+  protected toggleFold(assemblyIri: string): void {
+    this.folded.update((f) => {
+      const next = new Set(f);
+      if (!next.delete(assemblyIri)) next.add(assemblyIri);
+      return next;
+    });
   }
 
   ngOnInit(): void {
@@ -174,4 +194,3 @@ export class PartsComponent implements OnInit {
     return Math.round((f ?? 0) * 100);
   }
 }
-

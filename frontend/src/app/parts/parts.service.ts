@@ -2,20 +2,16 @@ import { Injectable, inject } from '@angular/core';
 import { KbError, endPosition } from '../sparql/kb-error';
 import { KnowledgeBase } from '../sparql/knowledge-base.service';
 import { QueryFiles } from '../sparql/query-files.service';
-import { SparqlResults, appendValues, bool, fillValues, iri, literal, localName, num, replaceIri, str } from '../sparql/sparql-text';
+import { SparqlResults, appendValues, fillValues, iri, literal, localName, num, replaceIri, str } from '../sparql/sparql-text';
 import { isStepFile } from '../step-import/step-answer';
 import { StepImport } from '../step-import/step-import.service';
+import { PartSummary, assemblyOf, byLabel, parsePartList } from './library';
 
 /** The graph IRI parts/accept-upload.ru and parts/discard-upload.ru name, replaced with the upload's graph. */
 const UPLOAD_PLACEHOLDER = 'urn:upload:the-upload';
 
-export interface PartSummary {
-  iri: string;
-  label: string;
-  faceCount: number;
-  conditionCount: number;
-  annotated: boolean;
-}
+export type { PartSummary } from './library';
+export { byLabel } from './library';
 
 /** Content-Type by file name: .ttl Turtle, .owl/.rdf/.xml RDF/XML, .jsonld/.json JSON-LD. */
 export function contentTypeOf(fileName: string): string | undefined {
@@ -63,16 +59,6 @@ export interface PreparedFile {
   namespace?: string;
 }
 
-const labels = new Intl.Collator('en', { numeric: true, sensitivity: 'base' });
-
-/**
- * Parts in the order an operator reads a list: by label, numbers by value ("part 2" before
- * "part 10", which the queries' ORDER BY, comparing text, puts the other way round), then by IRI.
- */
-export function byLabel<T extends { iri: string; label: string }>(parts: T[]): T[] {
-  return [...parts].sort((a, b) => labels.compare(a.label, b.label) || (a.iri < b.iri ? -1 : a.iri > b.iri ? 1 : 0));
-}
-
 /** An upload waiting for its checks (see PartsService.stage). */
 interface Staging {
   /** the named graph the file goes into */
@@ -106,11 +92,7 @@ export class PartsService {
   /** The parts in the store; `maxAgeMs`: a list this client fetched or updated that recently will do. */
   async list(maxAgeMs = 0): Promise<PartSummary[]> {
     if (this.cached && Date.now() - this.cached.at < maxAgeMs) return this.cached.parts;
-    const parts = this.kb.query(await this.files.get('parts/list.rq'), 'Loading the parts').then((r) => byLabel(r.results.bindings.map((b) => ({
-      iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!),
-      faceCount: num(b, 'faceCount') ?? 0, conditionCount: num(b, 'conditionCount') ?? 0,
-      annotated: bool(b, 'annotated') ?? false,
-    }))));
+    const parts = this.kb.query(await this.files.get('parts/list.rq'), 'Loading the parts').then((r) => parsePartList(r.results.bindings));
     this.cached = { at: Date.now(), parts };
     parts.catch(() => (this.cached = undefined));
     return parts;
@@ -186,9 +168,8 @@ export class PartsService {
     try {
       await staging.add((f) => stage('Uploading', f, false));
       stage('Checking the file for OntoBREP parts');
-      const r = await staging.query(appendValues(await this.files.get('parts/uploaded-objects.rq'), '?graph', [iri(staging.graph)]), 'Checking the upload');
-      const found = byLabel(r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0)
-        .map((b) => ({ iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!), faceCount: num(b, 'faceCount')! })));
+      await this.recordUpload(staging, fileName);
+      let found = await this.check(staging);
       const parts = found.map(({ iri, label }) => ({ iri, label }));
       if (parts.length === 0) {
         throw new KbError(`the file is valid RDF but holds no OntoBREP part (no object with smerobotics:shape and faces); nothing was added`, 422);
@@ -206,6 +187,8 @@ export class PartsService {
         staging = await this.stage(prepared);
         for (const p of existing) await staging.update(fillValues(await this.files.get('parts/delete.ru'), '?object', [iri(p.iri)]), 'Deleting the stored version');
         await staging.add();
+        await this.recordUpload(staging, fileName);
+        found = await this.check(staging);
       }
       stage('Adding the part to the store');
       await staging.keep();
@@ -217,19 +200,33 @@ export class PartsService {
     }
   }
 
+  /** parts/record-upload.ru in the staging: the file's name and the time on its parts and assembly, committed with them. */
+  private async recordUpload(staging: Staging, fileName: string): Promise<void> {
+    const text = replaceIri(await this.files.get('parts/record-upload.ru'), UPLOAD_PLACEHOLDER, staging.graph);
+    await staging.update(fillValues(text, '?fileName', [literal(fileName)]), 'Recording the file name');
+  }
+
+  /** parts/uploaded-objects.rq in the staging: the file's parts (objects with faces), as the part list shows them. */
+  private async check(staging: Staging): Promise<PartSummary[]> {
+    const r = await staging.query(appendValues(await this.files.get('parts/uploaded-objects.rq'), '?graph', [iri(staging.graph)]), 'Checking the upload');
+    return byLabel(r.results.bindings.filter((b) => (num(b, 'faceCount') ?? 0) > 0).map((b) => ({
+      iri: str(b, 'object')!, label: str(b, 'label') ?? localName(str(b, 'object')!), faceCount: num(b, 'faceCount')!,
+      conditionCount: 0, annotated: false, source: str(b, 'source'), added: str(b, 'added'), assembly: assemblyOf(b),
+    })));
+  }
+
   /**
-   * After an upload the cached list learns the file's parts (the check's answer: label, face count;
-   * not annotated yet) and forgets the versions they replaced. The part list and the Annotator
+   * After an upload the cached list learns the file's parts (the check's answer: label, face count,
+   * file name, date, assembly; not annotated yet) and forgets the versions they replaced. The part list and the Annotator
    * opening the first part then need no parts/list.rq, which right after a large commit would share
    * the store with the opening (~0.25 s of a 26-part STEP file's way to its first frame). Without a
    * cached list the next list() asks the store; the page asks it again whenever it is opened.
    */
-  private rememberUpload(added: { iri: string; label: string; faceCount: number }[], replaced: UploadedPart[]): void {
+  private rememberUpload(added: PartSummary[], replaced: UploadedPart[]): void {
     const previous = this.cached?.parts;
     if (!previous) return;
     const gone = new Set([...replaced, ...added].map((p) => p.iri));
-    const parts = previous.then((list) => byLabel([...list.filter((p) => !gone.has(p.iri)),
-      ...added.map((p) => ({ ...p, conditionCount: 0, annotated: false }))]));
+    const parts = previous.then((list) => byLabel([...list.filter((p) => !gone.has(p.iri)), ...added]));
     parts.catch(() => (this.cached = undefined));
     this.cached = { at: Date.now(), parts };
   }
