@@ -1,5 +1,5 @@
-// The part library as a CAD/PLM user reads it: each part's name, the file it came from and when it
-// was added, an assembly's parts together under it, the IRI on demand (Copy IRI).
+// The part library as a CAD/PLM user reads it: a picture of each part, its name, the file it came
+// from and when it was added, an assembly's parts together under it, the IRI on demand (Copy IRI).
 import { Locator, Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { boxTurtle } from './parts';
@@ -12,6 +12,11 @@ const cell = (r: Locator, label: string) => r.locator(`td[data-label="${label}"]
 
 /** Today as the page writes dates ("Dec 22, 2026" in the test browser's locale). */
 const today = (page: Page) => page.evaluate(() => new Intl.DateTimeFormat(undefined, { dateStyle: 'medium' }).format(new Date()));
+
+/** Waits until every listed part has its picture or says why not: a reload would cut off a picture being drawn. */
+async function picturesDone(page: Page): Promise<void> {
+  await expect(page.locator('td.thumb img, td.thumb svg[role=img]')).toHaveCount(await rows(page).count());
+}
 
 /** What a problem in the page looks like: uncaught errors, console errors, requests that failed. */
 function watchProblems(page: Page): string[] {
@@ -65,6 +70,7 @@ test('an assembly STEP file is one group: its parts under it, the file\'s name a
   await expect(row(page, baseIri)).toHaveClass(/fresh/);
   await expect(page.locator('tr.group', { hasText: 'Fixture' })).toHaveClass(/fresh/);
   await expectAccessible(page, 'the part list with an assembly');
+  await picturesDone(page);
   await page.reload();
   await check();
 
@@ -115,6 +121,65 @@ test('a Turtle upload shows its file name and date; the demo parts say where the
   await deletePart(bare.iri);
 });
 
+/** The picture's pixels read in the page: how many differ from the light background, and how many there are. */
+function pictureStats(img: Locator): Promise<{ drawn: number; total: number; width: number }> {
+  return img.evaluate(async (el: HTMLImageElement) => {
+    await el.decode();
+    const c = document.createElement('canvas');
+    c.width = el.naturalWidth;
+    c.height = el.naturalHeight;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(el, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let drawn = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - 244) + Math.abs(d[i + 1] - 246) + Math.abs(d[i + 2] - 249) > 24) drawn++;
+    }
+    return { drawn, total: d.length / 4, width: c.width };
+  });
+}
+
+test('thumbnails: the part drawn in the page, kept for the next visit; a part over the triangle budget keeps the glyph', async ({ page }) => {
+  const problems = watchProblems(page);
+  const box = await addBox('E2EThumbBox', 'E2E thumbnail box', [40, 20, 10]);
+  // 30,001 triangles (all on one face): over the list's budget of 30,000
+  const large = G + 'E2EThumbLarge';
+  await deletePart(large);
+  await uploadLargePart(large, 30_001);
+  const triangleQueries: string[] = [];
+  page.on('request', (r) => {
+    const query = new URLSearchParams(r.postData() ?? '').get('query') ?? '';
+    if (query.includes('kbf:triangleCoordinates')) triangleQueries.push(query.slice(query.lastIndexOf('VALUES')));
+  });
+  await page.goto(base() + '/parts');
+  const picture = row(page, box.iri).getByTestId('thumbnail');
+  await expect(picture).toBeVisible();
+  const stats = await pictureStats(picture);
+  // the box covers a good share of its picture, and not all of it
+  expect(stats.drawn / stats.total).toBeGreaterThan(0.1);
+  expect(stats.drawn / stats.total).toBeLessThan(0.9);
+  expect(stats.width).toBeGreaterThanOrEqual(64);
+  expect(triangleQueries.some((q) => q.includes(box.iri))).toBe(true);
+  // the large part: the glyph, saying why; its triangles never asked for
+  const glyph = row(page, large).locator('td.thumb svg[role=img]');
+  await expect(glyph).toHaveAttribute('aria-label', /^No picture: 30,001 triangles, more than the list draws/);
+  expect(triangleQueries.some((q) => q.includes(large))).toBe(false);
+  await expectAccessible(page, 'the part list with thumbnails');
+
+  await picturesDone(page);
+  expect(problems).toEqual([]);
+
+  // the next visit: the same picture, without asking the store for the part's triangles again
+  triangleQueries.length = 0;
+  await page.reload();
+  await expect(row(page, box.iri).getByTestId('thumbnail')).toBeVisible();
+  await expect(row(page, large).locator('td.thumb svg[role=img]')).toBeVisible();
+  expect(triangleQueries.filter((q) => q.includes(box.iri) || q.includes(large))).toEqual([]);
+  expect(problems).toEqual([]);
+  await deletePart(box.iri);
+  await deletePart(large);
+});
+
 test('Copy IRI puts the IRI on the clipboard; without a clipboard the IRI is shown selected', async ({ page, context }) => {
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: base() });
   const box = await addBox('E2ECopyIri', 'E2E copy IRI');
@@ -137,3 +202,20 @@ test('Copy IRI puts the IRI on the clipboard; without a clipboard the IRI is sho
   await expect(field).toHaveCount(0);
   await deletePart(box.iri);
 });
+
+/** A part whose one face has `count` triangles (on three shared points: the count is what matters). */
+async function uploadLargePart(iri: string, count: number): Promise<void> {
+  const ns = 'http://kb.local/rest/kb/cad/e2e-thumb-large.owl#';
+  const lines = [
+    '@prefix cad: <http://kb.local/rest/kb/cad.owl#> .', '@prefix smerobotics: <http://kb.local/rest/kb/smerobotics.owl#> .',
+    '@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .', `@prefix p: <${ns}> .`,
+    `<${iri}> rdfs:label "E2E thumbnail large" ; smerobotics:shape p:Compound1 .`,
+    'p:Compound1 a cad:Compound ; cad:contains p:Solid1 .', 'p:Solid1 a cad:Solid ; cad:boundedBy p:Shell1 .',
+    'p:Shell1 cad:contains p:Face1 .', 'p:Face1 a cad:Face ; cad:triangulatedBy p:Triangulation1 .',
+    'p:A a cad:Point ; cad:x 0.0 ; cad:y 0.0 ; cad:z 0.0 .', 'p:B a cad:Point ; cad:x 1.0 ; cad:y 0.0 ; cad:z 0.0 .',
+    'p:C a cad:Point ; cad:x 0.0 ; cad:y 1.0 ; cad:z 0.0 .',
+  ];
+  for (let i = 0; i < count; i++) lines.push(`p:Triangulation1 cad:contains p:T${i} . p:T${i} cad:firstNode p:A ; cad:secondNode p:B ; cad:thirdNode p:C .`);
+  const r = await fetch(base() + '/repositories/kb/statements', { method: 'POST', headers: { 'Content-Type': 'text/turtle' }, body: lines.join('\n') + '\n' });
+  if (!r.ok) throw new Error(`upload: ${r.status} ${await r.text()}`);
+}

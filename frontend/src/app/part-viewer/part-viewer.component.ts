@@ -9,7 +9,7 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { acceleratedRaycast, computeBoundsTree, disposeBoundsTree } from 'three-mesh-bvh';
 import { BrepFace, BrepMaterials, BrepObject, faceDisplayName, surfaceWord } from '../brep/brep-owl-loader';
-import { framedBox } from './framing';
+import { STANDARD_VIEWS, StandardView, fitDistance, framedBox } from './framing';
 import { acquireRenderer, addLights, releaseRenderer, sizeRenderer } from './render-surface';
 
 BufferGeometry.prototype.computeBoundsTree = computeBoundsTree;
@@ -34,14 +34,6 @@ export interface FacePick {
 }
 
 export const HOVER_COLOR = '#ffd54a';
-/** The standard views: the direction from the target to the camera (z up). */
-export const STANDARD_VIEWS = {
-  front: new Vector3(0, -1, 0),
-  top: new Vector3(0, -1e-3, 1),
-  side: new Vector3(1, 0, 0),
-  iso: new Vector3(1, -1.6, 1.1),
-} as const;
-export type StandardView = keyof typeof STANDARD_VIEWS;
 
 const ORBIT_STEP = Math.PI / 12;
 const ZOOM_STEP = 0.8;
@@ -557,12 +549,6 @@ export class PartViewerComponent implements OnDestroy {
   }
 }
 
-/** Distance at which a sphere of this radius just fits the narrower of the vertical and horizontal fields of view (5 % margin). */
-export function fitDistance(radius: number, verticalFovDegrees: number, aspect: number): number {
-  const v = (verticalFovDegrees * Math.PI) / 180;
-  const h = 2 * Math.atan(Math.tan(v / 2) * aspect);
-  return (radius / Math.sin(Math.min(v, h) / 2)) * 1.05;
-}
 
 /** Two view directions alike (to a thousandth): the same pose's view recomputed is no new view. */
 function sameDirection(a: readonly number[], b: readonly number[] | null): boolean {

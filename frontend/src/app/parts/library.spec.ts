@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { PartSummary, addedDate, addedShown, libraryRows, librarySections, parsePartList, sourceShown } from './library';
+import { thumbnailKey } from './thumbnail-cache';
 
 const lit = (v: string | number | boolean) => ({ type: 'literal' as const, value: String(v) });
 const uri = (v: string) => ({ type: 'uri' as const, value: v });
@@ -84,5 +85,12 @@ describe('the part library', () => {
     expect(addedShown({ added: '2026-05-12T09:30:00.5+02:00' }, 'en-GB', 'UTC')).toEqual({ text: '12 May 2026', title: '12 May 2026, 07:30' });
     expect(addedShown({ ontologyFile: 'parts/cube-block.ttl' })).toEqual({ text: '—', title: 'Loaded when the store was set up' });
     expect(addedDate('not a date')).toBeUndefined();
+  });
+
+  it('names a picture by IRI, date added and face count: a replaced part gets a new one', () => {
+    const before = part('urn:f#Base', 'Base', { added: '2026-05-12T09:30:00Z' });
+    expect(thumbnailKey(before)).toBe('urn:f#Base 2026-05-12T09:30:00Z 6');
+    expect(thumbnailKey({ ...before, added: '2026-05-13T10:00:00Z' })).not.toBe(thumbnailKey(before));
+    expect(thumbnailKey(part('urn:p#Cube', 'Cube block'))).toBe('urn:p#Cube - 6');
   });
 });

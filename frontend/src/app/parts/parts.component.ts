@@ -1,5 +1,5 @@
 import {
-  ChangeDetectionStrategy, Component, ElementRef, OnInit, afterRenderEffect, computed, inject, signal, viewChild,
+  ChangeDetectionStrategy, Component, DestroyRef, ElementRef, OnInit, afterRenderEffect, computed, effect, inject, signal, untracked, viewChild,
 } from '@angular/core';
 import { RouterLink } from '@angular/router';
 import { StoreErrorComponent } from '../shared/store-error.component';
@@ -7,6 +7,8 @@ import { isStepFile } from '../step-import/step-answer';
 import { CopyIriComponent } from './copy-iri.component';
 import { LibrarySection, addedShown, libraryRows, librarySections, sourceShown } from './library';
 import { PartSummary, PartsService, PreparedFile, UploadProgress, UploadedPart } from './parts.service';
+import { Thumbnail, thumbnailKey } from './thumbnail-cache';
+import { PartThumbnails, THUMBNAIL_SIZE, TRIANGLE_BUDGET } from './thumbnails.service';
 
 interface Duplicate {
   fileName: string;
@@ -47,6 +49,13 @@ export class PartsComponent implements OnInit {
   /** assemblies the operator folded (a search unfolds them all) */
   private readonly folded = signal<ReadonlySet<string>>(new Set());
   protected readonly rowGroups = computed(() => libraryRows(this.sections(), this.folded(), !!this.search().trim()));
+  private readonly thumbnails = inject(PartThumbnails);
+  /** each listed part's picture by IRI (`url`), or why there is none (`note`, the glyph's tooltip); nothing yet: the glyph */
+  protected readonly thumbnail = computed(() => {
+    const states = this.thumbnails.states();
+    return new Map(this.parts().map((p) => [p.iri, shownThumbnail(states.get(thumbnailKey(p)))]));
+  });
+  protected readonly thumbnailSize = THUMBNAIL_SIZE;
   protected readonly sourceShown = sourceShown;
   protected readonly addedShown = addedShown;
   protected readonly upload = signal<UploadProgress | null>(null);
@@ -74,6 +83,18 @@ export class PartsComponent implements OnInit {
   constructor() {
     // after an upload the way on is one key press away: the Annotator link takes the focus
     afterRenderEffect(() => this.next()?.nativeElement.focus());
+    // the pictures once the list is there, in its order; none while an upload needs the store
+    effect(() => {
+      const parts = this.parts();
+      const busy = !!this.upload() || this.loading();
+      untracked(() => (busy ? this.thumbnails.stop() : this.thumbnails.show(this.inListOrder(parts))));
+    });
+    inject(DestroyRef).onDestroy(() => this.thumbnails.stop());
+  }
+
+  /** The parts as the table lists them (without a search), so the pictures come from the top down. */
+  private inListOrder(parts: PartSummary[]): PartSummary[] {
+    return librarySections(parts).flatMap((s) => s.parts);
   }
 
   protected toggleFold(assemblyIri: string): void {
@@ -193,4 +214,14 @@ export class PartsComponent implements OnInit {
   protected percent(f?: number): number {
     return Math.round((f ?? 0) * 100);
   }
+}
+
+/** A picture as the table shows it: the image, or the glyph with a tooltip saying why there is none. */
+function shownThumbnail(t: Thumbnail | undefined): { url?: string; note?: string } | undefined {
+  if (!t) return undefined;
+  if (t.kind === 'image') return { url: t.url };
+  if (t.kind === 'large') {
+    return { note: `No picture: ${t.triangles.toLocaleString('en')} triangles, more than the list draws (${TRIANGLE_BUDGET.toLocaleString('en')}); the Annotator shows the part` };
+  }
+  return { note: t.reason };
 }
