@@ -7,6 +7,9 @@ import { addLights, drawingPixelRatio } from './render-surface';
 const BACKGROUND = '#f4f6f9';
 const FOV = 30;
 
+/** No WebGL in this browser (or it is switched off): no picture can be drawn, now or later. */
+export class WebGLUnavailable extends Error {}
+
 /**
  * Small pictures of parts (the part library's thumbnails), drawn by ONE offscreen WebGL renderer
  * for all of them: a page gets about 16 WebGL contexts before the browser drops the oldest, and
@@ -21,6 +24,8 @@ export class ThumbnailRenderer {
   private static instance?: ThumbnailRenderer;
   private renderer?: WebGLRenderer;
   private target?: WebGLRenderTarget;
+  /** why no renderer could be made: asked once, not for every part */
+  private unavailable?: WebGLUnavailable;
   private readonly scene = new Scene();
   private readonly camera = new PerspectiveCamera(FOV, 1, 0.1, 1e6);
   /** the picture's width and height in pixels: its CSS size at the screen's pixel ratio (at most 2) */
@@ -39,9 +44,21 @@ export class ThumbnailRenderer {
     return (ThumbnailRenderer.instance ??= new ThumbnailRenderer(size));
   }
 
-  /** The part as a PNG data URL; the object's geometry is disposed (it is of no further use). Throws without WebGL. */
+  /** Makes the renderer (once); throws WebGLUnavailable where the browser has no WebGL, before anything is loaded for a picture. */
+  ready(): WebGLRenderer {
+    if (this.unavailable) throw this.unavailable;
+    if (this.renderer) return this.renderer;
+    // the context asked for here, so that a browser without WebGL says so quietly (three.js would log
+    // errors); nothing is drawn on the canvas itself, only into the render target
+    const canvas = document.createElement('canvas');
+    const context = canvas.getContext('webgl2', { alpha: false, antialias: false, depth: false, stencil: false });
+    if (!context) throw (this.unavailable = new WebGLUnavailable('WebGL is not available in this browser'));
+    return (this.renderer = new WebGLRenderer({ canvas, context }));
+  }
+
+  /** The part as a PNG data URL; the object's geometry is disposed (it is of no further use). */
   async render(object: BrepObject): Promise<string> {
-    const renderer = (this.renderer ??= new WebGLRenderer({ antialias: false }));
+    const renderer = this.ready();
     if (renderer.getContext().isContextLost()) {
       // the browser took the context back (too many, or the GPU reset): the next picture gets a new one
       this.renderer = this.target = undefined;

@@ -83,10 +83,11 @@ export class PartsComponent implements OnInit {
   constructor() {
     // after an upload the way on is one key press away: the Annotator link takes the focus
     afterRenderEffect(() => this.next()?.nativeElement.focus());
-    // the pictures once the list is there, in its order; none while an upload needs the store
+    // the pictures once the list is there, in its order; none while an upload needs the store, and
+    // none for the empty list of a failed read (it would forget every stored picture)
     effect(() => {
       const parts = this.parts();
-      const busy = !!this.upload() || this.loading();
+      const busy = !!this.upload() || this.loading() || !!this.listError();
       untracked(() => (busy ? this.thumbnails.stop() : this.thumbnails.show(this.inListOrder(parts))));
     });
     inject(DestroyRef).onDestroy(() => this.thumbnails.stop());

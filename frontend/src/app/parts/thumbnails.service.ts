@@ -31,6 +31,8 @@ export class PartThumbnails {
   readonly states = this.known.asReadonly();
   private queue: PartSummary[] = [];
   private running = false;
+  /** set once the browser turned out to have no WebGL: every part keeps the glyph, without asking the store */
+  private noWebGL?: string;
 
   /** The pictures of these parts, in this order; stored pictures of parts no longer listed are forgotten. */
   show(parts: PartSummary[]): void {
@@ -79,17 +81,25 @@ export class PartThumbnails {
   }
 
   private async draw(part: PartSummary): Promise<Thumbnail> {
+    if (this.noWebGL) return { kind: 'none', reason: `no picture: ${this.noWebGL}` };
     const restrict = async (file: string) => appendValues(await this.files.get(file), '?object', [iri(part.iri)]);
     // geometry is asserted data: without inference the store answers faster
     const count = await this.kb.query(await restrict('brep/triangle-count.rq'), 'Counting the part\'s triangles', { infer: false });
     const triangles = num(count.results.bindings[0] ?? {}, 'triangles') ?? 0;
     if (triangles === 0) return { kind: 'none', reason: 'no picture: the part has no triangles' };
     if (triangles > TRIANGLE_BUDGET) return { kind: 'large', triangles };
-    const [{ BrepOwlLoader }, { ThumbnailRenderer }] = await Promise.all([
+    const [{ BrepOwlLoader }, { ThumbnailRenderer, WebGLUnavailable }] = await Promise.all([
       import('../brep/brep-owl-loader'), import('../part-viewer/thumbnail-renderer')]);
+    const renderer = ThumbnailRenderer.shared(THUMBNAIL_SIZE);
+    try {
+      renderer.ready();
+    } catch (e) {
+      if (e instanceof WebGLUnavailable) this.noWebGL = e.message;
+      throw e;
+    }
     const rows = await this.kb.query(await restrict('brep/triangles.rq'), 'Loading the part\'s triangles', { infer: false });
     const object = new BrepOwlLoader(this.kb, this.files).parse({ faces: NO_ROWS, triangles: rows });
-    return { kind: 'image', url: await ThumbnailRenderer.shared(THUMBNAIL_SIZE).render(object) };
+    return { kind: 'image', url: await renderer.render(object) };
   }
 }
 
