@@ -1,4 +1,4 @@
-// The operator's flow (issue 10, findings 6-8 and 10-16): every test makes its own parts.
+// The operator's flow: every test makes its own parts.
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { rendered } from './view';
@@ -48,7 +48,7 @@ test('6 · an upload leads on to the Annotator; a part already in the store is n
   await page.getByRole('button', { name: 'Replace the stored part' }).click();
   await expect(page.getByTestId('upload-done')).toContainText('added E2E upload six');
   await expect(rows(page)).toHaveCount(n + 1);
-  await expect(page.locator(`tr[data-part="${iri}"] td`).nth(1)).toHaveText('6');
+  await expect(page.locator(`tr[data-part="${iri}"] td[data-label=Faces]`)).toHaveText('6');
   await deletePart(iri);
 });
 

@@ -179,7 +179,7 @@ test('upload a part, refuse broken and non-OntoBREP files, delete the part', asy
   await expect(rows).toHaveCount(n + 1);
   const row = page.locator('tr[data-part$="#E2ETestBox"]');
   await expect(row).toContainText('E2E test box');
-  await expect(row.locator('td').nth(1)).toHaveText('6');
+  await expect(row.locator('td[data-label=Faces]')).toHaveText('6');
   await page.screenshot({ path: `${shots}/9-uploaded.png` });
   // it renders
   await row.getByRole('link', { name: 'Annotate' }).click();
@@ -202,7 +202,7 @@ test('an upload is written once, in its own graph; a store without REST transact
   const inDefaultGraph = async () => (await select(`SELECT (COUNT(*) AS ?n) WHERE { <${part}> ?p ?o }`))[0]['n'];
   const leftovers = async () => (await select(`SELECT DISTINCT ?g WHERE { GRAPH ?g { ?s ?p ?o } FILTER STRSTARTS(STR(?g), "urn:upload:") }`)).length;
   await deletePart(part);
-  // requests that succeed show as succeeded (issue 20 §9: DevTools listed the transaction's POST and COMMIT as net::ERR_ABORTED)
+  // requests that succeed show as succeeded (DevTools used to list the transaction's POST and COMMIT as net::ERR_ABORTED)
   const failed: string[] = [];
   page.on('requestfailed', (r) => failed.push(`${r.method()} ${r.url()}: ${r.failure()?.errorText}`));
   await page.goto(base() + '/parts');

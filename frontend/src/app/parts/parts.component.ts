@@ -1,8 +1,14 @@
-import { ChangeDetectionStrategy, Component, ElementRef, OnInit, afterRenderEffect, computed, inject, signal, viewChild } from '@angular/core';
+import {
+  ChangeDetectionStrategy, Component, DestroyRef, ElementRef, OnInit, afterRenderEffect, computed, effect, inject, signal, untracked, viewChild,
+} from '@angular/core';
 import { RouterLink } from '@angular/router';
 import { StoreErrorComponent } from '../shared/store-error.component';
 import { isStepFile } from '../step-import/step-answer';
+import { CopyIriComponent } from './copy-iri.component';
+import { LibrarySection, addedShown, libraryRows, librarySections, sourceShown } from './library';
 import { PartSummary, PartsService, PreparedFile, UploadProgress, UploadedPart } from './parts.service';
+import { Thumbnail, thumbnailKey } from './thumbnail-cache';
+import { PartThumbnails, THUMBNAIL_SIZE, TRIANGLE_BUDGET } from './thumbnails.service';
 
 interface Duplicate {
   fileName: string;
@@ -27,7 +33,7 @@ interface Added {
 
 @Component({
   selector: 'app-parts',
-  imports: [RouterLink, StoreErrorComponent],
+  imports: [RouterLink, StoreErrorComponent, CopyIriComponent],
   changeDetection: ChangeDetectionStrategy.OnPush,
   templateUrl: './parts.component.html',
   styleUrl: './parts.component.css',
@@ -38,10 +44,20 @@ export class PartsComponent implements OnInit {
   protected readonly loading = signal(true);
   protected readonly listError = signal<unknown>(null);
   protected readonly search = signal('');
-  protected readonly filtered = computed(() => {
-    const q = this.search().trim().toLowerCase();
-    return this.parts().filter((p) => !q || p.label.toLowerCase().includes(q) || p.iri.toLowerCase().includes(q));
+  /** assemblies with their parts, and the parts of none, by name; what the search leaves */
+  protected readonly sections = computed<LibrarySection[]>(() => librarySections(this.parts(), this.search()));
+  /** assemblies the operator folded (a search unfolds them all) */
+  private readonly folded = signal<ReadonlySet<string>>(new Set());
+  protected readonly rowGroups = computed(() => libraryRows(this.sections(), this.folded(), !!this.search().trim()));
+  private readonly thumbnails = inject(PartThumbnails);
+  /** each listed part's picture by IRI (`url`), or why there is none (`note`, the glyph's tooltip); nothing yet: the glyph */
+  protected readonly thumbnail = computed(() => {
+    const states = this.thumbnails.states();
+    return new Map(this.parts().map((p) => [p.iri, shownThumbnail(states.get(thumbnailKey(p)))]));
   });
+  protected readonly thumbnailSize = THUMBNAIL_SIZE;
+  protected readonly sourceShown = sourceShown;
+  protected readonly addedShown = addedShown;
   protected readonly upload = signal<UploadProgress | null>(null);
   /** seconds in the current stage of an upload (a STEP conversion may take a while): ticks once a second */
   private readonly stageSince = signal(0);
@@ -50,6 +66,11 @@ export class PartsComponent implements OnInit {
   protected readonly uploadError = signal<{ fileName: string; error: unknown } | null>(null);
   protected readonly added = signal<Added | null>(null);
   protected readonly fresh = computed(() => new Set(this.added()?.iris ?? []));
+  /** the assemblies with a part the last upload added */
+  protected readonly freshAssemblies = computed(() => {
+    const fresh = this.fresh();
+    return new Set(this.parts().filter((p) => p.assembly && fresh.has(p.iri)).map((p) => p.assembly!.iri));
+  });
   protected readonly duplicate = signal<Duplicate | null>(null);
   protected readonly deleted = signal<string | null>(null);
   protected readonly toDelete = signal<PartSummary | null>(null);
@@ -62,6 +83,27 @@ export class PartsComponent implements OnInit {
   constructor() {
     // after an upload the way on is one key press away: the Annotator link takes the focus
     afterRenderEffect(() => this.next()?.nativeElement.focus());
+    // the pictures once the list is there, in its order; none while an upload needs the store, and
+    // none for the empty list of a failed read (it would forget every stored picture)
+    effect(() => {
+      const parts = this.parts();
+      const busy = !!this.upload() || this.loading() || !!this.listError();
+      untracked(() => (busy ? this.thumbnails.stop() : this.thumbnails.show(this.inListOrder(parts))));
+    });
+    inject(DestroyRef).onDestroy(() => this.thumbnails.stop());
+  }
+
+  /** The parts as the table lists them (without a search), so the pictures come from the top down. */
+  private inListOrder(parts: PartSummary[]): PartSummary[] {
+    return librarySections(parts).flatMap((s) => s.parts);
+  }
+
+  protected toggleFold(assemblyIri: string): void {
+    this.folded.update((f) => {
+      const next = new Set(f);
+      if (!next.delete(assemblyIri)) next.add(assemblyIri);
+      return next;
+    });
   }
 
   ngOnInit(): void {
@@ -175,3 +217,12 @@ export class PartsComponent implements OnInit {
   }
 }
 
+/** A picture as the table shows it: the image, or the glyph with a tooltip saying why there is none. */
+function shownThumbnail(t: Thumbnail | undefined): { url?: string; note?: string } | undefined {
+  if (!t) return undefined;
+  if (t.kind === 'image') return { url: t.url };
+  if (t.kind === 'large') {
+    return { note: `No picture: ${t.triangles.toLocaleString('en')} triangles, more than the list draws (${TRIANGLE_BUDGET.toLocaleString('en')}); the Annotator shows the part` };
+  }
+  return { note: t.reason };
+}
