@@ -170,7 +170,7 @@ public final class KnowledgeBaseServer implements AutoCloseable {
         }, "kb-shutdown"));
         System.out.println("Knowledge base ready at " + server.baseUri() + " (SPARQL endpoint /repositories/"
                 + StoreConfig.REPOSITORY_ID + ")");
-        if (!"off".equalsIgnoreCase(System.getenv("WARM_UP"))) {
+        if (!"off".equalsIgnoreCase(Settings.get("WARM_UP"))) {
             EngineWarmUp.inBackground(config.ontologiesDir()); // WARM_UP=off skips it
         }
     }

@@ -21,10 +21,7 @@ public record StepImportConfig(Path directory, Path python, Mode mode) {
     public enum Mode { ON, LAZY, OFF }
 
     public static StepImportConfig fromEnvironment() {
-        return from(name -> {
-            String v = System.getProperty(name);
-            return v != null ? v : System.getenv(name);
-        });
+        return from(Settings::get);
     }
 
     public static StepImportConfig from(Function<String, String> lookup) {

@@ -102,9 +102,8 @@ public final class StepImportServer implements AutoCloseable {
         StepImportConfig step;
         try {
             config = StoreConfig.from(name -> {
-                String v = System.getProperty(name);
-                v = v != null ? v : System.getenv(name);
-                return name.equals("PORT") && (v == null || v.isBlank()) ? Integer.toString(DEFAULT_PORT) : v;
+                String v = Settings.get(name);
+                return name.equals("PORT") && v == null ? Integer.toString(DEFAULT_PORT) : v;
             });
             step = StepImportConfig.fromEnvironment();
         } catch (IllegalArgumentException e) {

@@ -55,12 +55,9 @@ public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDi
         }
     }
 
-    /** System property of the same name first, then the environment variable. */
+    /** System property of the same name first, then the environment variable ({@link Settings}). */
     public static StoreConfig fromEnvironment() {
-        return from(name -> {
-            String v = System.getProperty(name);
-            return v != null ? v : System.getenv(name);
-        });
+        return from(Settings::get);
     }
 
     /** Builds a configuration from a lookup (name → value or null); unset or blank values take the defaults. */

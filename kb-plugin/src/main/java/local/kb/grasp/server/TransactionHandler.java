@@ -48,19 +48,7 @@ final class TransactionHandler implements AutoCloseable {
         this.repository = repository;
         this.config = config;
         this.query = query;
-        this.registry = new TransactionRegistry(setting("TRANSACTION_TIMEOUT_SECONDS", 60), setting("MAX_TRANSACTIONS", 32));
-    }
-
-    /** A system property of that name (tests), else the environment variable, else {@code dflt}. */
-    static int setting(String name, int dflt) {
-        String v = System.getProperty(name);
-        if (v == null) v = System.getenv(name);
-        if (v == null || v.isBlank()) return dflt;
-        try {
-            return Integer.parseInt(v.trim());
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException(name + " must be a number, got '" + v + "'");
-        }
+        this.registry = new TransactionRegistry(Settings.integer("TRANSACTION_TIMEOUT_SECONDS", 60), Settings.integer("MAX_TRANSACTIONS", 32));
     }
 
     /** {@code POST /repositories/kb/transactions}. */
