@@ -115,23 +115,33 @@ WHERE {
   BIND (COALESCE(?chosen, ?mostStable) AS ?restingPlacement)
 } ;
 
-# 3. why an invalid mode is invalid: its noGrasp faces and its failed value checks
+# 3. why an invalid mode is invalid: its noGrasp faces and its failed value checks. Each UNION
+#    branch matches the mode itself: with the mode outside the UNION, RDF4J evaluated the value
+#    checks' OPTIONAL without the mode's condition bound, a scan of every statement per check
+#    (6.7 s against 0.1 s for the 200 invalid modes of a 400-sided prism, docs/benchmarks.md)
 INSERT { ?mode grasp:reason ?reason }
 WHERE {
-  #@restrict (?object ?gripper)
-  ?mode a grasp:GraspMode ;
-    grasp:forObject ?object ;
-    grasp:forGripper ?gripper ;
-    grasp:isValid false ;
-    grasp:usesCapability ?capability ;
-    grasp:usesCondition ?condition .
   {
+    #@restrict (?object ?gripper)
+    ?mode a grasp:GraspMode ;
+      grasp:forObject ?object ;
+      grasp:forGripper ?gripper ;
+      grasp:isValid false ;
+      grasp:usesCapability ?capability ;
+      grasp:usesCondition ?condition .
     ?condition cad:contains ?face .
     ?face cad:noGrasp true .
     BIND (CONCAT("face ", STR(?face), " is noGrasp") AS ?reason)
   }
   UNION
   {
+    #@restrict (?object ?gripper)
+    ?mode a grasp:GraspMode ;
+      grasp:forObject ?object ;
+      grasp:forGripper ?gripper ;
+      grasp:isValid false ;
+      grasp:usesCapability ?capability ;
+      grasp:usesCondition ?condition .
     ?capability grasp:needsValueChecking ?check .
     ?check grasp:valueToCheckProperty ?propertyText ;
       grasp:rangeMin ?min ;
@@ -424,24 +434,26 @@ WHERE {
   }
 } ;
 
-# 7. the invalid modes share the rank after the last valid one
+# 7. the invalid modes share the rank after the last valid one: 1 + the number of valid modes of
+#    their object and gripper, counted once per pair (counted per invalid mode, as an OPTIONAL of
+#    each, it took 2.5 s for the 200 invalid modes of a 400-sided prism)
 INSERT { ?mode grasp:modeRank ?rank }
 WHERE {
-  {
-    SELECT ?mode (COUNT(DISTINCT ?valid) + 1 AS ?rank)
+  #@restrict (?object ?gripper)
+  ?mode a grasp:GraspMode ;
+    grasp:forObject ?object ;
+    grasp:forGripper ?gripper ;
+    grasp:isValid false .
+  OPTIONAL {
+    SELECT ?object ?gripper (COUNT(DISTINCT ?valid) AS ?validCount)
     WHERE {
       #@restrict (?object ?gripper)
-      ?mode a grasp:GraspMode ;
+      ?valid a grasp:GraspMode ;
         grasp:forObject ?object ;
         grasp:forGripper ?gripper ;
-        grasp:isValid false .
-      OPTIONAL {
-        ?valid a grasp:GraspMode ;
-          grasp:forObject ?object ;
-          grasp:forGripper ?gripper ;
-          grasp:isValid true .
-      }
+        grasp:isValid true .
     }
-    GROUP BY ?mode
+    GROUP BY ?object ?gripper
   }
+  BIND (COALESCE(?validCount, 0) + 1 AS ?rank)
 }

@@ -18,6 +18,7 @@ import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
+import local.kb.grasp.parts.OntoBrepWriter;
 import local.kb.grasp.sparql.SparqlFiles;
 
 /**
@@ -62,6 +63,43 @@ class PlanningQueriesTest {
             }
         }
         throw new AssertionError("no mode on " + List.of(faces));
+    }
+
+    /**
+     * Invalid modes say why and share the rank after the last valid one (operations 3 and 7 of
+     * plan.ru). A box [0,150] × [0,20] × [0,10] with Face 5 (y = 0) noGrasp, with the Schunk: its three
+     * outward pairs are its only matches; the x pair (150 mm) is beyond the 0–110 mm closing range, the
+     * y pair touches a noGrasp face, the z pair (10 mm) is valid: ranks 1, then 2 and 2.
+     */
+    @Test
+    void invalidModesSayWhyAndRankAfterTheValidOne() {
+        String stem = "wide-box";
+        try (PlanningStore store = new PlanningStore(OntoBrepWriter.partDocument("WideBox", "Wide box", stem,
+                local.kb.grasp.parts.Solids.box(0, 150, 0, 20, 0, 10, Set.of())))) {
+            String box = PlanningStore.GRASP + "WideBox";
+            store.update("PREFIX cad: <http://kb.local/rest/kb/cad.owl#> INSERT DATA { <" + TestParts.face(stem, 5) + "> cad:noGrasp true }");
+            store.plan(box, PlanningStore.SCHUNK);
+            Map<Set<String>, List<BindingSet>> byFaces = new LinkedHashMap<>();
+            for (BindingSet b : store.forPair("planning/modes.rq", box, PlanningStore.SCHUNK)) {
+                byFaces.computeIfAbsent(Set.of(b.getValue("faces").stringValue().split(" ")), k -> new ArrayList<>()).add(b);
+            }
+            List<BindingSet> x = byFaces.get(Set.of(TestParts.face(stem, 3), TestParts.face(stem, 4)));
+            List<BindingSet> y = byFaces.get(Set.of(TestParts.face(stem, 5), TestParts.face(stem, 6)));
+            List<BindingSet> z = byFaces.get(Set.of(TestParts.face(stem, 1), TestParts.face(stem, 2)));
+            assertEquals(3, byFaces.size(), byFaces.keySet().toString());
+            assertTrue(bool(z.get(0), "isValid"));
+            assertEquals(1, ((Literal) z.get(0).getValue("modeRank")).intValue());
+            for (List<BindingSet> invalid : List.of(x, y)) {
+                assertFalse(bool(invalid.get(0), "isValid"));
+                assertEquals(2, ((Literal) invalid.get(0).getValue("modeRank")).intValue());
+            }
+            List<String> xWhy = x.stream().map(b -> b.getValue("reason").stringValue()).toList();
+            assertEquals(1, xWhy.size(), xWhy.toString());
+            assertTrue(xWhy.get(0).startsWith(PlanningStore.GRASP + "SchunkWSG50-110Gearbox_PlanarClosingRange: ")
+                    && xWhy.get(0).contains(" is outside [0.0, 110.0]"), xWhy.get(0));
+            assertEquals(List.of("face " + TestParts.face(stem, 5) + " is noGrasp"),
+                    y.stream().map(b -> b.getValue("reason").stringValue()).toList());
+        }
     }
 
     @Test
