@@ -5,6 +5,8 @@
 // benchmark prism uploaded and annotated over HTTP with the requests the GUI's Annotator sends.
 // Last, the STEP import (`npm run bench -- --step` runs it alone): STEP files made by OpenCascade
 // converted by POST /import/step with a warm worker, against a cold command-line conversion.
+// Then many operators at once (`npm run bench -- --load` alone, scripts/bench-load.mjs): readers
+// and writers sending the GUI's requests together, against each request kind alone.
 import { spawn, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -13,6 +15,7 @@ import { fileURLToPath } from 'node:url';
 import { benchStore } from './bench-store.mjs';
 import { freePort, post, timed } from './bench-lib.mjs';
 import { benchProtocol } from './bench-protocol.mjs';
+import { benchLoad } from './bench-load.mjs';
 import { ensureStepImportEnv, stepImportDir } from './step-import-env.mjs';
 import { serverJvmOptions } from './server-jar.mjs';
 
@@ -32,12 +35,12 @@ const main = 'local.kb.grasp.bench.AnnotationBenchmark';
 // 1. everything in a fresh JVM ("cold" = nothing compiled yet); 2. a second fresh JVM that first
 // runs the server's start-up warm-up, then annotates: what an operator meets after `npm start`
 // (`npm run bench -- --http-only` runs step 3 alone, `-- --store` step 4 alone, `-- --step` step 5
-// alone (the conversion and the GUI's STEP upload), `-- --protocol` the protocol's small requests alone, `-- --poses-only` the pose planner's figures alone)
+// alone (the conversion and the GUI's STEP upload), `-- --protocol` the protocol's small requests alone, `-- --load` step 7 alone, `-- --poses-only` the pose planner's figures alone)
 if (process.argv.includes('--poses-only')) {
   run('java', ['-Xmx4g', '-cp', classpath, `-Dproject.root=${root}`, 'local.kb.grasp.bench.PoseBenchmark'], root);
   process.exit(0);
 }
-const only = ['--http-only', '--store', '--step', '--protocol'].find((flag) => process.argv.includes(flag));
+const only = ['--http-only', '--store', '--step', '--protocol', '--load'].find((flag) => process.argv.includes(flag));
 if (!only) {
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main], root);
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main, '--after-warm-up'], root);
@@ -69,6 +72,8 @@ if (!only || only === '--step') {
 }
 // 6. one small request of the REST protocol, with and without TCP_NODELAY (`-- --protocol` alone)
 if (!only || only === '--protocol') await benchProtocol({ root, jar: join(plugin, 'target', 'kb-server.jar') });
+// 7. many clients at once: readers and writers together, each request kind alone first (`-- --load` alone)
+if (!only || only === '--load') await benchLoad({ root });
 
 async function overHttp() {
   const work = mkdtempSync(join(tmpdir(), 'kb-bench-http-'));
