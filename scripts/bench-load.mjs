@@ -18,12 +18,14 @@
 //                               (the GUI's way on a store without REST transactions)
 //   BENCH_LOAD_SEED=21          the seed of every random choice (same seed, same choices)
 //   BENCH_LOAD_BASELINE_RUNS=3  repetitions of each request kind alone
+//   BENCH_LOAD_LOG=<file>       also write the server's whole log there (its temporary folder is deleted)
 import { spawn } from 'node:child_process';
-import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { availableParallelism, loadavg, tmpdir, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { freePort } from './bench-lib.mjs';
+import { operatorPath } from './kb-url.mjs';
 import { serverJvmOptions } from './server-jar.mjs';
 import { ensureStepImportEnv } from './step-import-env.mjs';
 
@@ -32,6 +34,8 @@ const SCHUNK = 'http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox';
 const REQUEST_TIMEOUT_MS = 120_000;
 /** Server log lines that tell of trouble in the store (the LMDB read errors seen under concurrency). */
 const TROUBLE = /Possible LMDB error|Failed to get statements|Unable to get statements|execution took too long|Exception/;
+/** A stack trace's frame: part of the trouble its first line told of, not trouble of its own. */
+const STACK_FRAME = /^\s+(at |\.\.\. \d+ more)/;
 
 /** The settings from the environment (the header lists them). */
 function readSettings() {
@@ -42,6 +46,8 @@ function readSettings() {
     transactionUploads: process.env.BENCH_LOAD_TX_UPLOADS === '1',
     seed: numberSetting('BENCH_LOAD_SEED', 21),
     baselineRuns: numberSetting('BENCH_LOAD_BASELINE_RUNS', 3),
+    // relative to the folder npm was started from, as the other scripts' file arguments
+    logFile: process.env.BENCH_LOAD_LOG ? operatorPath(process.env.BENCH_LOAD_LOG) : null,
   };
 }
 
@@ -267,7 +273,8 @@ function guiOperations(store, files) {
         if (found.some((r) => stored.has(r.object))) throw new RequestFailure('upload: the part is already in the store');
         await staging.keep();
       } catch (e) {
-        await staging.drop();
+        // the GUI ignores a failed rollback (the error before it matters more); the benchmark says so
+        await staging.drop().catch((d) => (e.message += `; dropping the upload failed too: ${d.message}`));
         throw e;
       }
     },
@@ -295,7 +302,7 @@ async function transactionStaging(store) {
     drop: async () => {
       if (ended) return;
       ended = true;
-      await store.send(transaction, { method: 'DELETE' }, 'upload: rollback').catch(() => undefined);
+      await store.send(transaction, { method: 'DELETE' }, 'upload: rollback');
     },
   };
 }
@@ -309,8 +316,7 @@ function temporaryGraphStaging(store, files) {
     add: (turtle) => store.upload(turtle, graph, 'upload: POST into a temporary graph'),
     query: (text) => store.query(text, 'upload: check'),
     keep: () => store.update(replaceIri(files.get('parts/accept-upload.ru'), placeholder, graph), 'upload: accept-upload.ru'),
-    drop: () => store.update(replaceIri(files.get('parts/discard-upload.ru'), placeholder, graph), 'upload: discard-upload.ru')
-      .catch(() => undefined),
+    drop: () => store.update(replaceIri(files.get('parts/discard-upload.ru'), placeholder, graph), 'upload: discard-upload.ru'),
   };
 }
 
@@ -534,8 +540,9 @@ async function underLoad(makeGui, recorder, parts, settings) {
 // ---- The server and its log ----
 
 /**
- * The server's stdout and stderr, line by line; a line that tells of trouble (TROUBLE) is kept
- * with the benchmark's phase and the mix of requests in flight when it arrived.
+ * The server's stdout and stderr, line by line; a line that tells of trouble (TROUBLE, outside a
+ * stack trace's frames) is kept with the benchmark's phase and the mix of requests in flight when
+ * it arrived.
  */
 class ServerLog {
   lines = [];
@@ -556,7 +563,9 @@ class ServerLog {
     this.partial = parts.pop();
     for (const line of parts) {
       this.lines.push(line);
-      if (TROUBLE.test(line)) this.trouble.push({ index: this.lines.length - 1, phase: this.phase, mix: this.traffic.mix() });
+      if (TROUBLE.test(line) && !STACK_FRAME.test(line)) {
+        this.trouble.push({ index: this.lines.length - 1, phase: this.phase, mix: this.traffic.mix() });
+      }
     }
   }
 }
@@ -654,23 +663,28 @@ function printTargets(loaded, writerFaces) {
   console.log(`  ${verdict(errors, 0)}  0 errors: ${errors}`);
 }
 
-/** The log lines that tell of trouble, by pattern, and the first few with their context and request mix. */
+/** What a log line says, without its time stamp and thread name: lines that differ only in those are one message. */
+function messageOf(line) {
+  return line.replace(/^(\[[^\]]*\]\s*)+/, '').trim();
+}
+
+/**
+ * The log lines that tell of trouble, counted by message, and the first line of each message
+ * with its context and the requests in flight when it arrived.
+ */
 function printLogScan(log) {
-  console.log(`\n  server log: ${log.lines.length} lines, ${log.trouble.length} matching ${TROUBLE.source}`);
-  const byPattern = new Map();
+  console.log(`\n  server log: ${log.lines.length} lines, ${log.trouble.length} telling of trouble (${TROUBLE.source})`);
+  const byMessage = new Map();
   for (const t of log.trouble) {
-    const what = log.lines[t.index].match(TROUBLE)[0];
-    byPattern.set(what, (byPattern.get(what) ?? 0) + 1);
+    const message = messageOf(log.lines[t.index]);
+    if (!byMessage.has(message)) byMessage.set(message, { first: t, count: 0 });
+    byMessage.get(message).count += 1;
   }
-  for (const [what, n] of byPattern) console.log(`    "${what}": ${n}`);
-  let shownUntil = -1;
-  let shown = 0;
-  for (const t of log.trouble) {
-    if (t.index <= shownUntil) continue; // already inside the context of the one before
-    if (++shown > 5) break;
-    console.log(`\n  --- log line ${t.index + 1} (${t.phase}; in flight: ${t.mix})`);
-    shownUntil = Math.min(log.lines.length - 1, t.index + 8);
-    for (let i = Math.max(0, t.index - 2); i <= shownUntil; i++) console.log(`  | ${log.lines[i]}`);
+  for (const [message, { count }] of byMessage) console.log(`    ${String(count).padStart(4)}x ${message.slice(0, 200)}`);
+  for (const { first } of [...byMessage.values()].slice(0, 8)) {
+    console.log(`\n  --- log line ${first.index + 1} (${first.phase}; in flight: ${first.mix})`);
+    const last = Math.min(log.lines.length - 1, first.index + 10);
+    for (let i = Math.max(0, first.index - 2); i <= last; i++) console.log(`  | ${log.lines[i]}`);
   }
 }
 
@@ -745,6 +759,7 @@ export async function benchLoad({ root }) {
     printLogScan(log);
   } finally {
     await stopServer(server);
+    if (settings.logFile) writeFileSync(settings.logFile, log.text);
     rmSync(work, { recursive: true, force: true });
   }
 }
