@@ -2,9 +2,9 @@
 // many grasp modes, against plan.ru as it was at a baseline commit, in the same run on the same
 // store (docs/benchmarks.md, "plan.ru operation by operation").
 //   BENCH_BASELINE_REV (default: the commit before the operations 3 and 7 were rewritten)
-// Two regular prisms, written here as OntoBREP: 400 sides of circumradius 100 mm (200 pairs of
-// parallel sides 200 mm apart, beyond the Schunk's 110 mm: 200 invalid modes) and 200 sides of
-// circumradius 40 mm (100 pairs 80 mm apart: 100 valid modes, each planned with poses).
+// Two regular prisms (scripts/prism.mjs): 400 sides of circumradius 100 mm (200 pairs of
+// parallel sides 200 mm apart, beyond the Schunk's 110 mm: 200 invalid modes) and 40 sides of
+// circumradius 40 mm (20 pairs 80 mm apart: 20 valid modes, each planned with poses).
 import { spawn, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -52,7 +52,7 @@ export async function benchPlanning({ root }) {
   const { kb, stop } = await startServer(root, dataDir);
   const update = (text, infer = true) => post(`${kb}/statements${infer ? '' : '?infer=false'}`, 'application/sparql-update', text);
   try {
-    for (const [name, sides, radius] of [['PrismInvalid400', 400, 100], ['PrismValid200', 200, 40]]) {
+    for (const [name, sides, radius] of [['PrismInvalid400', 400, 100], ['PrismValid40', 40, 40]]) {
       const object = GRASP + name;
       await post(`${kb}/statements`, 'text/turtle', prismTurtle(name, name, sides, radius, 30));
       for (const file of ['00-remove-stale-conditions.ru', '10-planar-faces.ru', '20-cylindrical-faces.ru', '30-resting-placements.ru']) {

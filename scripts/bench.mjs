@@ -14,6 +14,7 @@ import { join, dirname, delimiter } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { benchStore } from './bench-store.mjs';
 import { freePort, post, timed } from './bench-lib.mjs';
+import { benchPlanning } from './bench-planning.mjs';
 import { benchProtocol } from './bench-protocol.mjs';
 import { benchLoad } from './bench-load.mjs';
 import { ensureStepImportEnv, stepImportDir } from './step-import-env.mjs';
@@ -35,12 +36,12 @@ const main = 'local.kb.grasp.bench.AnnotationBenchmark';
 // 1. everything in a fresh JVM ("cold" = nothing compiled yet); 2. a second fresh JVM that first
 // runs the server's start-up warm-up, then annotates: what an operator meets after `npm start`
 // (`npm run bench -- --http-only` runs step 3 alone, `-- --store` step 4 alone, `-- --step` step 5
-// alone (the conversion and the GUI's STEP upload), `-- --protocol` the protocol's small requests alone, `-- --load` step 7 alone, `-- --poses-only` the pose planner's figures alone)
+// alone (the conversion and the GUI's STEP upload), `-- --protocol` the protocol's small requests alone, `-- --load` step 7 alone, `-- --planning` step 8 alone, `-- --poses-only` the pose planner's figures alone)
 if (process.argv.includes('--poses-only')) {
   run('java', ['-Xmx4g', '-cp', classpath, `-Dproject.root=${root}`, 'local.kb.grasp.bench.PoseBenchmark'], root);
   process.exit(0);
 }
-const only = ['--http-only', '--store', '--step', '--protocol', '--load'].find((flag) => process.argv.includes(flag));
+const only = ['--http-only', '--store', '--step', '--protocol', '--load', '--planning'].find((flag) => process.argv.includes(flag));
 if (!only) {
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main], root);
   run('java', ['-cp', classpath, `-Dproject.root=${root}`, main, '--after-warm-up'], root);
@@ -74,6 +75,8 @@ if (!only || only === '--step') {
 if (!only || only === '--protocol') await benchProtocol({ root, jar: join(plugin, 'target', 'kb-server.jar') });
 // 7. many clients at once: readers and writers together, each request kind alone first (`-- --load` alone)
 if (!only || only === '--load') await benchLoad({ root });
+// 8. plan.ru operation by operation on parts with many modes, against plan.ru at a baseline commit
+if (!only || only === '--planning') await benchPlanning({ root });
 
 async function overHttp() {
   const work = mkdtempSync(join(tmpdir(), 'kb-bench-http-'));

@@ -15,32 +15,47 @@ PREFIX swdl: <http://kb.local/rest/kb/swdl.owl#>
 
 # 0. its planning results (as planning/forget.ru: grasp modes with poses, link placements, matrices,
 #    directions, score terms, arm configurations), the operator's saved grasps of it, its resting
-#    placements and its pick location
+#    placements and its pick location. Each UNION branch reads its nodes' statements itself: after
+#    the UNION, RDF4J could join `?node ?p ?o` unbound, a scan of the whole store (see plan.ru's
+#    operation 1)
 DELETE { ?node ?p ?o }
 WHERE {
-  VALUES ?object { }
   {
+    VALUES ?object { }
     ?mode a grasp:GraspMode ; grasp:forObject ?object .
     ?mode (grasp:hasGraspPose|grasp:gripperPose|grasp:approachDirection|grasp:linkPlacement
            |grasp:transformation|grasp:scoreTerm|grasp:workcellPose|grasp:retreatDirection
            |grasp:robotConfiguration|grasp:preGraspConfiguration|grasp:liftConfiguration|swdl:jointValue)* ?node .
+    ?node ?p ?o .
   }
   UNION
   {
+    VALUES ?object { }
     ?node a grasp:SelectedGrasp ; grasp:forObject ?object .
+    ?node ?p ?o .
   }
   UNION
   {
-    # its resting placements (annotation/30-resting-placements.ru) with their matrices
-    ?placement grasp:placementOf ?object .
-    ?placement grasp:transformation? ?node .
+    # its resting placements (annotation/30-resting-placements.ru) and their matrices (two
+    # branches: `grasp:transformation?` in a branch of its own matched nothing on RDF4J 5.2)
+    VALUES ?object { }
+    ?node grasp:placementOf ?object .
+    ?node ?p ?o .
+  }
+  UNION
+  {
+    VALUES ?object { }
+    ?placement grasp:placementOf ?object ;
+      grasp:transformation ?node .
+    ?node ?p ?o .
   }
   UNION
   {
     # where it stands on the table (parts/set-pick-location.ru)
+    VALUES ?object { }
     ?object grasp:pickLocation ?node .
+    ?node ?p ?o .
   }
-  ?node ?p ?o .
 } ;
 
 # 1. the geometric conditions that contain its faces

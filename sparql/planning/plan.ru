@@ -39,22 +39,29 @@ PREFIX kbf: <http://kb.local/rest/kb/functions#>
 
 # 1. forget the earlier results of the planned pairs, and every result whose object has no
 #    shape any more (the part was deleted); a saved grasp (grasp:SelectedGrasp) stays: pose
-#    IRIs are deterministic, so it points at the same pose again once that is planned again
+#    IRIs are deterministic, so it points at the same pose again once that is planned again.
+#    Each UNION branch walks from its own modes: with the walk after the UNION, RDF4J could join
+#    it unbound, from every node of the store (210 s against 2 s for a 40-sided prism's results
+#    in a store that held another part's plan, docs/benchmarks.md "plan.ru operation by operation")
 DELETE { ?node ?p ?o }
 WHERE {
   {
     #@restrict (?object ?gripper)
     ?mode a grasp:GraspMode ; grasp:forObject ?object ; grasp:forGripper ?gripper .
+    ?mode (grasp:hasGraspPose|grasp:gripperPose|grasp:approachDirection|grasp:linkPlacement
+           |grasp:transformation|grasp:scoreTerm|grasp:workcellPose|grasp:retreatDirection
+           |grasp:robotConfiguration|grasp:preGraspConfiguration|grasp:liftConfiguration|swdl:jointValue)* ?node .
+    ?node ?p ?o .
   }
   UNION
   {
     ?mode a grasp:GraspMode ; grasp:forObject ?gone .
     FILTER NOT EXISTS { ?gone smerobotics:shape ?anyShape }
+    ?mode (grasp:hasGraspPose|grasp:gripperPose|grasp:approachDirection|grasp:linkPlacement
+           |grasp:transformation|grasp:scoreTerm|grasp:workcellPose|grasp:retreatDirection
+           |grasp:robotConfiguration|grasp:preGraspConfiguration|grasp:liftConfiguration|swdl:jointValue)* ?node .
+    ?node ?p ?o .
   }
-  ?mode (grasp:hasGraspPose|grasp:gripperPose|grasp:approachDirection|grasp:linkPlacement
-         |grasp:transformation|grasp:scoreTerm|grasp:workcellPose|grasp:retreatDirection
-         |grasp:robotConfiguration|grasp:preGraspConfiguration|grasp:liftConfiguration|swdl:jointValue)* ?node .
-  ?node ?p ?o .
 } ;
 
 # 2. the modes: every match (capability of ?gripper × condition of ?object of the class the

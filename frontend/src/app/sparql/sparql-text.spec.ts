@@ -16,8 +16,8 @@ describe('VALUES helpers on the real sparql/ files', () => {
     const G = 'http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox';
     const text = restrictRows(sparql('planning/plan.ru'), '(?object ?gripper)', [`(<${O}> <${G}>)`]);
     expect(text).not.toMatch(/^[ \t]*#@restrict/m);
-    // 11 marker lines in the seven operations (counted in the file: the poses operation has five); the comment naming the marker stays
-    expect(text.split(`VALUES (?object ?gripper) { (<${O}> <${G}>) }`).length - 1).toBe(11);
+    // 13 marker lines in the seven operations (counted in the file: operations 3 and 7 have two each, the poses operation five); the comment naming the marker stays
+    expect(text.split(`VALUES (?object ?gripper) { (<${O}> <${G}>) }`).length - 1).toBe(13);
     expect(text).toContain('`#@restrict (?object ?gripper)` line');
     expect(restrictRows('  #@restrict (?a ?b)\n', '(?a ?b)', ['(<x> <y>)', '(<z> <w>)'])).toBe('  VALUES (?a ?b) { (<x> <y>) (<z> <w>) }\n');
     expect(() => restrictRows('SELECT * {}', '(?object ?gripper)', ['(<x> <y>)'])).toThrow();
@@ -25,7 +25,7 @@ describe('VALUES helpers on the real sparql/ files', () => {
   it('fills every empty VALUES block of delete.ru and both of no-grasp.ru', () => {
     const del = fillValues(sparql('parts/delete.ru'), '?object', [iri(O)]);
     expect(del).not.toMatch(/VALUES \?object \{\s*\}/);
-    expect(del.split(`VALUES ?object { <${O}> }`).length - 1).toBe(9); // 8 operations' blocks and the header comment
+    expect(del.split(`VALUES ?object { <${O}> }`).length - 1).toBe(13); // operation 0's five branches, the other 7 operations' blocks and the header comment
     const ng = fillValues(sparql('annotation/no-grasp.ru'), '(?face ?noGrasp)', ['(<urn:f> true)']);
     expect(ng.split('VALUES (?face ?noGrasp) { (<urn:f> true) }').length - 1).toBe(2);
   });
