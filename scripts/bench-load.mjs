@@ -28,6 +28,7 @@ import { freePort } from './bench-lib.mjs';
 import { operatorPath } from './kb-url.mjs';
 import { serverJvmOptions } from './server-jar.mjs';
 import { ensureStepImportEnv } from './step-import-env.mjs';
+import { prismTurtle } from './prism.mjs';
 
 const SCHUNK = 'http://kb.local/rest/kb/smerobotics.owl#SchunkWSG50-110Gearbox';
 /** What the GUI waits for an answer before it gives up (knowledge-base.service.ts). */
@@ -335,52 +336,12 @@ function queryFiles(root) {
 
 // ---- The parts the writers upload ----
 
-/**
- * A regular prism of `sides` side faces in OntoBREP Turtle (the shape of frontend/e2e/parts.ts's
- * prismTurtle): Face1 the bottom, Face2 the top, Face3… the sides, triangulated with outward
- * windings, in a namespace of its own so that every upload is a new part.
- */
+/** A regular prism (scripts/prism.mjs) in a namespace of its own, so that every upload is a new part. */
 function prismPart(name, sides, radius = 25, height = 30) {
-  const ns = `http://kb.local/rest/kb/cad/${name.toLowerCase()}.owl#`;
-  const lines = [
-    '@prefix cad: <http://kb.local/rest/kb/cad.owl#> .',
-    '@prefix smerobotics: <http://kb.local/rest/kb/smerobotics.owl#> .',
-    '@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .',
-    `@prefix p: <${ns}> .`,
-    `p:${name} a smerobotics:Part ; rdfs:label "Load ${name}" ; smerobotics:shape p:Compound1 .`,
-    'p:Compound1 a cad:Compound ; cad:contains p:Solid1 .',
-    'p:Solid1 a cad:Solid ; cad:boundedBy p:Shell1 .',
-  ];
-  const n = (v) => v.toFixed(6);
-  const corner = (i, z) => [radius * Math.cos((2 * Math.PI * i) / sides), radius * Math.sin((2 * Math.PI * i) / sides), z];
-  const fan = (z, flip) => Array.from({ length: sides - 2 }, (_, k) =>
-    (flip ? [corner(0, z), corner(k + 2, z), corner(k + 1, z)] : [corner(0, z), corner(k + 1, z), corner(k + 2, z)]));
-  const faces = [{ normal: [0, 0, -1], triangles: fan(0, true) }, { normal: [0, 0, 1], triangles: fan(height, false) }];
-  for (let i = 0; i < sides; i++) {
-    const mid = (2 * Math.PI * (i + 0.5)) / sides;
-    const [b0, b1, t0, t1] = [corner(i, 0), corner(i + 1, 0), corner(i, height), corner(i + 1, height)];
-    faces.push({ normal: [Math.cos(mid), Math.sin(mid), 0], triangles: [[b0, b1, t1], [b0, t1, t0]] });
-  }
-  let point = 0;
-  faces.forEach((f, i) => {
-    const k = i + 1;
-    const on = f.triangles[0][0];
-    lines.push(`p:Shell1 cad:contains p:Face${k} .`);
-    lines.push(`p:Face${k} a cad:Face ; cad:hasForwardOrientation true ; cad:representedBy p:Plane${k} ; cad:triangulatedBy p:Triangulation${k} .`);
-    lines.push(`p:Plane${k} a cad:Plane ; cad:position p:PlanePoint${k} ; cad:directionNormal p:Normal${k} .`);
-    lines.push(`p:PlanePoint${k} a cad:Point ; cad:x ${n(on[0])} ; cad:y ${n(on[1])} ; cad:z ${n(on[2])} .`);
-    lines.push(`p:Normal${k} cad:x ${n(f.normal[0])} ; cad:y ${n(f.normal[1])} ; cad:z ${n(f.normal[2])} .`);
-    f.triangles.forEach((t, j) => {
-      const ids = t.map((c) => {
-        point += 1;
-        lines.push(`p:Point${point} a cad:Point ; cad:x ${n(c[0])} ; cad:y ${n(c[1])} ; cad:z ${n(c[2])} .`);
-        return `p:Point${point}`;
-      });
-      lines.push(`p:Triangulation${k} cad:contains p:Triangle${k}_${j} .`);
-      lines.push(`p:Triangle${k}_${j} a cad:Triangle ; cad:firstNode ${ids[0]} ; cad:secondNode ${ids[1]} ; cad:thirdNode ${ids[2]} .`);
-    });
-  });
-  return { iri: `${ns}${name}`, faces: faces.length, turtle: lines.join('\n') + '\n', face: (k) => `${ns}Face${k}` };
+  const stem = name.toLowerCase();
+  const ns = `http://kb.local/rest/kb/cad/${stem}.owl#`;
+  const turtle = prismTurtle(name, `Load ${name}`, sides, radius, height, stem, `${ns}${name}`);
+  return { iri: `${ns}${name}`, faces: sides + 2, turtle, face: (k) => `${ns}Face${k}` };
 }
 
 // ---- Random choices that repeat with the seed ----

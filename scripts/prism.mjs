@@ -4,16 +4,17 @@ const GRASP = 'http://kb.local/rest/kb/bd-thesis-dev.owl#';
 /**
  * A regular prism of `sides` side faces about the z axis (circumradius `radius`, height `height`) as
  * OntoBREP Turtle, triangulated with outward windings: Face1 the bottom (z = 0), Face2 the top,
- * Face3… the sides, in the namespace http://kb.local/rest/kb/cad/<stem>.owl#. With an even number of
+ * Face3… the sides, in the namespace http://kb.local/rest/kb/cad/<stem>.owl#; the part is `object`
+ * (default grasp:<name>). With an even number of
  * sides, opposite sides are parallel: `sides / 2` pairs for a parallel gripper, each a grasp mode, so
  * a prism of many sides is a part with many modes. (The caps are fans of long thin triangles: a
  * hard case for the collision checks, unlike a CAD mesher's.)
  */
-export function prismTurtle(name, label, sides, radius, height, stem = `bench-${name.toLowerCase()}`) {
+export function prismTurtle(name, label, sides, radius, height, stem = `bench-${name.toLowerCase()}`, object = `${GRASP}${name}`) {
   const ns = `http://kb.local/rest/kb/cad/${stem}.owl#`;
   const lines = ['@prefix cad: <http://kb.local/rest/kb/cad.owl#> .', `@prefix grasp: <${GRASP}> .`,
     '@prefix smerobotics: <http://kb.local/rest/kb/smerobotics.owl#> .', '@prefix rdfs: <http://www.w3.org/2000/01/rdf-schema#> .',
-    `@prefix p: <${ns}> .`, `grasp:${name} rdfs:label ${JSON.stringify(label)} ; smerobotics:shape p:Compound1 .`,
+    `@prefix p: <${ns}> .`, `<${object}> a smerobotics:Part ; rdfs:label ${JSON.stringify(label)} ; smerobotics:shape p:Compound1 .`,
     'p:Compound1 a cad:Compound ; cad:contains p:Solid1 .', 'p:Solid1 a cad:Solid ; cad:boundedBy p:Shell1 .'];
   const n = (v) => v.toFixed(6);
   const corner = (i, z) => [radius * Math.cos((2 * Math.PI * i) / sides), radius * Math.sin((2 * Math.PI * i) / sides), z];
