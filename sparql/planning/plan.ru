@@ -55,8 +55,8 @@ WHERE {
   }
   UNION
   {
-    ?mode a grasp:GraspMode ; grasp:forObject ?gone .
-    FILTER NOT EXISTS { ?gone smerobotics:shape ?anyShape }
+    # (a sub-select: the modes of objects gone first, then the walk from them alone)
+    { SELECT ?mode WHERE { ?mode a grasp:GraspMode ; grasp:forObject ?gone . FILTER NOT EXISTS { ?gone smerobotics:shape ?anyShape } } }
     ?mode (grasp:hasGraspPose|grasp:gripperPose|grasp:approachDirection|grasp:linkPlacement
            |grasp:transformation|grasp:scoreTerm|grasp:workcellPose|grasp:retreatDirection
            |grasp:robotConfiguration|grasp:preGraspConfiguration|grasp:liftConfiguration|swdl:jointValue)* ?node .
