@@ -1,6 +1,6 @@
 // Starts the real knowledge base server (kb-plugin/target/kb-server.jar) for tests and benchmarks.
 import { spawn, spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { appendFileSync, existsSync, mkdtempSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -71,8 +71,10 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
     stdio: ['ignore', 'pipe', 'pipe'],
   });
   let log = '';
-  child.stdout?.on('data', (d) => (log += d));
-  child.stderr?.on('data', (d) => (log += d));
+  // E2E_SERVER_LOG=<file>: the server's whole output, to read after a failed run (the suite keeps only its start)
+  const keep = process.env.E2E_SERVER_LOG ? (d) => appendFileSync(process.env.E2E_SERVER_LOG, d) : () => {};
+  child.stdout?.on('data', (d) => { log += d; keep(d); });
+  child.stderr?.on('data', (d) => { log += d; keep(d); });
   const url = `http://127.0.0.1:${port}`;
   const deadline = Date.now() + 120_000;
   for (;;) {

@@ -55,8 +55,10 @@ WHERE {
   }
   UNION
   {
-    # (a sub-select: the modes of objects gone first, then the walk from them alone)
-    { SELECT ?mode WHERE { ?mode a grasp:GraspMode ; grasp:forObject ?gone . FILTER NOT EXISTS { ?gone smerobotics:shape ?anyShape } } }
+    # the modes of the parts gone first (MINUS: the shaped parts once), then the walk from them alone;
+    # not a sub-select with FILTER NOT EXISTS, on which RDF4J 5.2.0's LMDB store failed the whole
+    # update with "Invalid argument" (docs/upgrading-rdf4j.md, section 3)
+    { ?mode a grasp:GraspMode ; grasp:forObject ?gone . MINUS { ?gone smerobotics:shape ?anyShape } }
     ?mode (grasp:hasGraspPose|grasp:gripperPose|grasp:approachDirection|grasp:linkPlacement
            |grasp:transformation|grasp:scoreTerm|grasp:workcellPose|grasp:retreatDirection
            |grasp:robotConfiguration|grasp:preGraspConfiguration|grasp:liftConfiguration|swdl:jointValue)* ?node .
