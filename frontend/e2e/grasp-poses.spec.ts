@@ -4,7 +4,7 @@
 import { Page, expect, test } from '@playwright/test';
 import { expectAccessible } from './a11y';
 import { camera, gripperStats, snapshotCanvas, unchangedPixels } from './pixels';
-import { SCHUNK, VACUUM, addBox, addDemoCopy, addPrism, annotate, boxFaces, deletePart, planned, setNoGrasp } from './store';
+import { SCHUNK, VACUUM, addBox, addDemoCopy, addPrism, annotate, boxFaces, deletePart, plan, planned, setNoGrasp } from './store';
 import { rendered } from './view';
 
 const base = () => process.env['E2E_BASE_URL']!;
@@ -170,6 +170,47 @@ test('a noGrasp change drops the plan; the planner plans the part again; "Plan a
   await expect(page.getByTestId('plan-status')).toContainText('1 of 2 valid matches executable');
   await expect(page.getByTestId('grasp').getByTestId('pose-position')).toHaveText(/^Pose 1 of \d+$/);
   await deletePart(cube.iri);
+});
+
+test('while another operator\'s plan fills the store\'s planner, the GUI says so and plans when the store advises', async ({ page }) => {
+  // The e2e server plans one part at a time with no queue (PLAN_WORKERS=1, PLAN_QUEUE=0, e2e/server.mjs). Another
+  // operator's plan, of a 16-sided prism (a few seconds), is sent straight to the store just before the GUI's own
+  // plan goes out: the real server answers the GUI 503 with Retry-After, and the GUI sends it again then
+  const other = await addPrism('E2EOtherOperator', 'E2E other operator', 16, 40, 30);
+  await annotate(other.iri);
+  const cube = await addBox('E2EBusyCube', 'E2E busy cube', [50, 50, 50]);
+  await annotate(cube.iri);
+  const answers: { status: number; retryAfter: string | null }[] = [];
+  page.on('response', (r) => {
+    if (r.url().endsWith('/repositories/kb/statements') && /graspPlan/.test(r.request().postData() ?? '')) {
+      answers.push({ status: r.status(), retryAfter: r.headers()['retry-after'] ?? null });
+    }
+  });
+  let otherPlan: Promise<Response> | null = null;
+  await page.route('**/repositories/kb/statements', async (route) => {
+    if (!otherPlan && route.request().method() === 'POST' && /graspPlan/.test(route.request().postData() ?? '')) {
+      otherPlan = plan(other.iri);
+      // the other plan reaches the store and takes its place first
+      await new Promise((r) => setTimeout(r, 500));
+    }
+    await route.continue();
+  });
+  await page.goto(planner(cube.iri));
+  await expect(page.getByTestId('planning-waiting')).toHaveText(/^· the store is planning for other operators: sent again in \d+ s$/,
+    { timeout: 60_000 });
+  // by hand: a 50 mm cube standing on the table, the x and y pairs reachable, the z pair with a face on the table
+  await expect(page.getByTestId('plan-status')).toHaveText('2 of 3 valid matches executable: collision-free poses found, ranked first',
+    { timeout: 120_000 });
+  await expect(page.getByTestId('plan-error')).toHaveCount(0);
+  expect((await otherPlan!).status).toBe(204);
+  // the store refused first, saying when to try again, and took the plan when it was sent again
+  expect(answers[0].status).toBe(503);
+  expect(Number(answers[0].retryAfter)).toBeGreaterThanOrEqual(1);
+  expect(answers.at(-1)!.status).toBe(204);
+  expect(new Set((await planned('modes.rq', cube.iri)).map((m) => m['mode'])).size).toBe(3);
+  await page.unroute('**/repositories/kb/statements');
+  await deletePart(cube.iri);
+  await deletePart(other.iri);
 });
 
 test('planning again that fails keeps the stored plan and the saved grasp on screen; no planning without a valid match', async ({ page }) => {

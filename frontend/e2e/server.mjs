@@ -66,7 +66,9 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
   const child = spawn('java', [...serverJvmOptions, '-jar', jar], {
     cwd: root,
     // WARM_UP=off: no start-up warm-up of the query engine competing with the tests for the CPU
-    env: { WARM_UP: 'off', ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, STATIC_DIR: staticDir,
+    // PLAN_WORKERS=1, PLAN_QUEUE=0: one plan at a time and none waiting, so that a test can fill the planner with
+    // one plan of its own and see the GUI told to wait (grasp-poses.spec.ts)
+    env: { WARM_UP: 'off', PLAN_WORKERS: '1', PLAN_QUEUE: '0', ...process.env, PORT: String(port), HOST: '127.0.0.1', DATA_DIR: dataDir, STATIC_DIR: staticDir,
       ONTOLOGIES_DIR: join(root, 'ontologies'), STEP_IMPORT: 'on', STEP_IMPORT_DIR: join(root, 'step-import') },
     stdio: ['ignore', 'pipe', 'pipe'],
   });

@@ -150,3 +150,10 @@ export const VACUUM = 'http://kb.local/rest/kb/smerobotics.owl#VacuumGripperSC30
 /** A planning query (grasps.rq, modes.rq) of the part with a gripper (the Schunk unless told). */
 export const planned = (file: 'grasps.rq' | 'modes.rq', part: string, gripper = SCHUNK) =>
   select(`${sparql('planning/' + file)}\nVALUES (?object ?gripper) { (<${part}> <${gripper}>) }\n`);
+
+/** planning/plan.ru for the part and a gripper (the Schunk unless told), straight to the store as another client sends it. */
+export async function plan(part: string, gripper = SCHUNK): Promise<Response> {
+  const text = sparql('planning/plan.ru').replace(/^([ \t]*)#@restrict \(\?object \?gripper\)[ \t]*$/gm,
+    `$1VALUES (?object ?gripper) { (<${part}> <${gripper}>) }`);
+  return fetch(base() + '/repositories/kb/statements', { method: 'POST', headers: { 'Content-Type': 'application/sparql-update' }, body: text });
+}

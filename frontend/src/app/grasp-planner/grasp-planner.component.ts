@@ -12,6 +12,7 @@ import { PickLocation, pickLocationText, readPickLocation, samePickLocation } fr
 import { PickLocationService } from '../parts/pick-location.service';
 import { faceLabel, faceName, formatNumber, humanize, paramText } from '../shared/conditions';
 import { StoreErrorComponent } from '../shared/store-error.component';
+import { KbError } from '../sparql/kb-error';
 import { localName } from '../sparql/sparql-text';
 import { Arm, ArmAtPose, armJoints, armPoses, degreesText, gripperOnArm, invertRigid, jointWords, objectInWorkcell, origin, originGap,
   reachText } from './arm';
@@ -31,6 +32,8 @@ import {
 
 export const MATCH_COLOR = '#f97316';
 const NO_GRASP = '#d62828';
+/** How often a plan is sent again while the store's planner is full (each after the Retry-After it gave). */
+const BUSY_RETRIES = 5;
 /** the gripper's contact links (fingers, suction cup) at the pose */
 export const FINGER_COLOR = '#2563eb';
 const BODY_COLOR = '#6b7683';
@@ -102,6 +105,8 @@ export class GraspPlannerComponent {
    * 30 s on a busy store); the clock ticks once a second while planning.
    */
   private readonly planningSince = signal(0);
+  /** seconds until plan.ru is sent again, while the store's planner is busy with other operators' plans */
+  protected readonly planWaiting = signal<number | null>(null);
   private readonly clock = signal(0);
   protected readonly planningSeconds = computed(() => Math.max(0, Math.floor((this.clock() - this.planningSince()) / 1000)));
   /** planning again failed and the plan stored before is what the panel shows (nothing changed in the store) */
@@ -614,14 +619,30 @@ export class GraspPlannerComponent {
     }
   }
 
-  /** plan.ru for the pair (seconds of store CPU: progress shows while it runs, with the time it has taken so far). */
+  /**
+   * plan.ru for the pair (seconds of store CPU: progress shows while it runs, with the time it has taken so far).
+   * A store whose planner is full of other operators' plans answers 503 with when to try again; that is
+   * waiting, not failing: the progress says so and the plan is sent again then, a few times.
+   */
   private async runPlan(partIri: string, gripperIri: string, token: number): Promise<void> {
     this.planningSince.set(Date.now());
     this.clock.set(Date.now());
     this.planning.set(true);
     try {
       performance.mark('planner-plan-start');
-      await this.planner.planPoses(partIri, gripperIri);
+      for (let attempt = 1; ; attempt++) {
+        try {
+          await this.planner.planPoses(partIri, gripperIri);
+          break;
+        } catch (e) {
+          if (!(e instanceof KbError) || e.retryAfter === undefined || attempt > BUSY_RETRIES || token !== this.token) throw e;
+          this.planWaiting.set(e.retryAfter);
+          await new Promise((r) => setTimeout(r, e.retryAfter! * 1000));
+          if (token !== this.token) return;
+        } finally {
+          if (token === this.token) this.planWaiting.set(null);
+        }
+      }
       performance.mark('planner-plan-end');
     } finally {
       if (token === this.token) this.planning.set(false);

@@ -33,6 +33,17 @@ describe('store errors and upload types', () => {
       .toBe('Matching timed out or the store is busy (503): query cancelled after 30 s');
     expect(KbError.fromResponse(500, '', 'Query').readable).toBe('Query failed (500): HTTP 500');
   });
+  it('keeps when a busy store advises to try again, from the JSON or the Retry-After header', () => {
+    const body = '{"error": "the server is busy with other grasp plans (all 1 running and 8 waiting; PLAN_WORKERS, PLAN_QUEUE set how many): nothing was changed, try again in 4 s", "retryAfter": 4}';
+    expect(KbError.fromResponse(503, body, 'Planning grasp poses').retryAfter).toBe(4);
+    expect(KbError.fromResponse(503, 'busy', 'Planning grasp poses', '7').retryAfter).toBe(7);
+    // the header wins over the body; a date, a 0 or another status give none
+    expect(KbError.fromResponse(503, body, 'Planning grasp poses', '2').retryAfter).toBe(2);
+    expect(KbError.fromResponse(503, 'busy', 'Planning', 'Wed, 21 Oct 2026 07:28:00 GMT').retryAfter).toBeUndefined();
+    expect(KbError.fromResponse(503, '{"error": "x", "retryAfter": 0}', 'Planning').retryAfter).toBeUndefined();
+    expect(KbError.fromResponse(500, body, 'Planning', '4').retryAfter).toBeUndefined();
+    expect(KbError.fromResponse(503, 'query cancelled after 30 s', 'Matching').retryAfter).toBeUndefined();
+  });
   it('maps file names to RDF content types', () => {
     expect(contentTypeOf('part.ttl')).toBe('text/turtle');
     expect(contentTypeOf('Part.OWL')).toBe('application/rdf+xml');

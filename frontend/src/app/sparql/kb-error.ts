@@ -5,6 +5,8 @@ export class KbError extends Error {
     readonly status: number,
     readonly line?: number,
     readonly column?: number,
+    /** seconds after which the store advises to try again (its 503 with Retry-After: a full room, not a failure) */
+    readonly retryAfter?: number,
   ) {
     super(message);
     this.name = 'KbError';
@@ -19,20 +21,22 @@ export class KbError extends Error {
 
   /** The same error with a position (e.g. the end of the uploaded file for "unexpected end of file"). */
   at(line: number, column: number): KbError {
-    return new KbError(this.message, this.status, line, column);
+    return new KbError(this.message, this.status, line, column, this.retryAfter);
   }
 
-  /** Builds the error from a non-2xx answer: JSON {error,line,column} or text. */
-  static fromResponse(status: number, body: string, what: string): KbError {
+  /** Builds the error from a non-2xx answer: JSON {error,line,column,retryAfter} or text, and its Retry-After header. */
+  static fromResponse(status: number, body: string, what: string, retryAfterHeader?: string | null): KbError {
     let message = body.trim();
     let line: number | undefined;
     let column: number | undefined;
+    let retryAfter = seconds(retryAfterHeader);
     try {
       const json = JSON.parse(body);
       if (json && typeof json === 'object') {
         message = String(json.error ?? json.message ?? body);
         line = typeof json.line === 'number' ? json.line : undefined;
         column = typeof json.column === 'number' ? json.column : undefined;
+        if (typeof json.retryAfter === 'number' && json.retryAfter > 0) retryAfter ??= json.retryAfter;
       }
     } catch {
       /* plain text */
@@ -48,7 +52,7 @@ export class KbError extends Error {
     if (!message) message = `HTTP ${status}`;
     const prefix = status === 503 ? `${what} timed out or the store is busy (503): `
       : status === 0 ? '' : `${what} failed (${status}): `;
-    return new KbError(prefix + message, status, line, column);
+    return new KbError(prefix + message, status, line, column, status === 503 ? retryAfter : undefined);
   }
 
   static unreachable(url: string, what: string): KbError {
@@ -59,6 +63,12 @@ export class KbError extends Error {
   get atEndOfInput(): boolean {
     return /end of (file|input|stream|document)|premature end|unexpected eof/i.test(this.message);
   }
+}
+
+/** Retry-After in seconds (the delay form; an HTTP date is not used by the store) or undefined. */
+function seconds(header: string | null | undefined): number | undefined {
+  const n = header && /^\s*\d+\s*$/.test(header) ? Number(header) : NaN;
+  return n > 0 ? n : undefined;
 }
 
 const POSITION_SOURCE = String.raw`\s*(?:[\[(]\s*line:?\s*(\d+)(?:\s*,\s*column:?\s*(\d+))?\s*[\])]|\bat line (\d+)(?:,? column (\d+))?)`;

@@ -92,7 +92,7 @@ export class KnowledgeBase implements Sparql {
     } finally {
       clearTimeout(timer);
     }
-    if (!r.ok) throw KbError.fromResponse(r.status, await r.text(), what);
+    if (!r.ok) throw KbError.fromResponse(r.status, await r.text(), what, r.headers.get('Retry-After'));
     return r;
   }
 }

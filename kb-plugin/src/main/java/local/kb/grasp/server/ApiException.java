@@ -11,6 +11,8 @@ final class ApiException extends RuntimeException {
      * (MalformedQueryException, RDFParseException, ...) instead of a generic one.
      */
     final String errorType;
+    /** Seconds the client should wait before it tries again (the {@code Retry-After} header), or -1. */
+    int retryAfterSeconds = -1;
 
     ApiException(int status, String message) {
         this(status, message, -1, -1);
@@ -26,6 +28,12 @@ final class ApiException extends RuntimeException {
         this.errorType = errorType;
         this.line = line;
         this.column = column;
+    }
+
+    /** This answer with a {@code Retry-After} of {@code seconds} (a 503 that will pass). */
+    ApiException retryAfter(int seconds) {
+        this.retryAfterSeconds = seconds;
+        return this;
     }
 
     static ApiException badRequest(String message) { return new ApiException(400, message); }

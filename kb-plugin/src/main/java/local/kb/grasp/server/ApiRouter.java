@@ -72,6 +72,10 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
         return inFlight.get();
     }
 
+    WorkSlots planning() {
+        return statements.planning();
+    }
+
     StepImportHandler stepImport() {
         return stepImport;
     }
@@ -136,7 +140,7 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
         if (origin == null || !(corsOrigins.contains(origin) || corsOrigins.contains("*"))) return false;
         ex.getResponseHeaders().set("Access-Control-Allow-Origin", origin);
         // a GUI on another origin reads where the transaction it began lives (POST …/transactions → 201 Location)
-        ex.getResponseHeaders().set("Access-Control-Expose-Headers", "Location");
+        ex.getResponseHeaders().set("Access-Control-Expose-Headers", "Location, Retry-After");
         return true;
     }
 }

@@ -168,6 +168,7 @@ final class ErrorResponses {
                 StringBuilder sb = new StringBuilder("{\"error\": ").append(jsonString(message));
                 if (e.line >= 0) sb.append(", \"line\": ").append(e.line);
                 if (e.column >= 0) sb.append(", \"column\": ").append(e.column);
+                if (e.retryAfterSeconds > 0) sb.append(", \"retryAfter\": ").append(e.retryAfterSeconds);
                 body = sb.append("}\n").toString().getBytes(StandardCharsets.UTF_8);
                 type = "application/json; charset=UTF-8";
             } else {
@@ -179,6 +180,7 @@ final class ErrorResponses {
                 type = "text/plain; charset=UTF-8";
             }
             if (e.status == 405) ex.getResponseHeaders().set("Allow", "GET, POST, PUT, DELETE, HEAD, OPTIONS");
+            if (e.retryAfterSeconds > 0) ex.getResponseHeaders().set("Retry-After", String.valueOf(e.retryAfterSeconds));
             Exchanges.send(ex, e.status, type, body);
         } catch (IOException | RuntimeException io) {
             LOG.log(Level.FINE, "could not send the error response", io);

@@ -129,6 +129,11 @@ public final class KnowledgeBaseServer implements AutoCloseable {
         return config;
     }
 
+    /** The grasp planner's room (tests hold its places to see a plan refused). */
+    WorkSlots planning() {
+        return router.planning();
+    }
+
     /** The STEP import's handler (tests reach its worker process through it). */
     StepImportHandler stepImport() {
         return router.stepImport();

@@ -2,6 +2,8 @@ package local.kb.grasp.server;
 
 import org.eclipse.rdf4j.query.MalformedQueryException;
 import org.eclipse.rdf4j.query.QueryLanguage;
+import org.eclipse.rdf4j.model.IRI;
+import org.eclipse.rdf4j.query.algebra.FunctionCall;
 import org.eclipse.rdf4j.query.algebra.Load;
 import org.eclipse.rdf4j.query.algebra.QueryModelNode;
 import org.eclipse.rdf4j.query.algebra.Service;
@@ -57,6 +59,22 @@ final class RequestGuards {
             return new ApiException(400, api.errorType, api.getMessage(), lines.length, lines[lines.length - 1].length() + 1);
         }
         return api;
+    }
+
+    /** Whether an operation of the update calls the function {@code function}. */
+    static boolean calls(ParsedUpdate parsed, IRI function) {
+        String uri = function.stringValue();
+        boolean[] found = {false};
+        for (UpdateExpr expr : parsed.getUpdateExprs()) {
+            expr.visit(new AbstractQueryModelVisitor<RuntimeException>() {
+                @Override
+                public void meet(FunctionCall call) {
+                    if (uri.equals(call.getURI())) found[0] = true;
+                    super.meet(call);
+                }
+            });
+        }
+        return found[0];
     }
 
     private static void reject(QueryModelNode node) {

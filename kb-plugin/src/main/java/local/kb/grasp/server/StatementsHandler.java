@@ -11,8 +11,10 @@ import org.eclipse.rdf4j.query.Update;
 import org.eclipse.rdf4j.repository.Repository;
 import org.eclipse.rdf4j.repository.RepositoryConnection;
 import org.eclipse.rdf4j.rio.RDFFormat;
+import local.kb.grasp.vocab.KBF;
 
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
 import java.util.Map;
@@ -21,10 +23,19 @@ import java.util.Map;
 final class StatementsHandler {
     private final Repository repository;
     private final StoreConfig config;
+    /** Updates that call the grasp planner run here, so that plans do not crowd out every other request. */
+    private final WorkSlots planning;
 
     StatementsHandler(Repository repository, StoreConfig config) {
         this.repository = repository;
         this.config = config;
+        this.planning = new WorkSlots("grasp plans", "PLAN_WORKERS, PLAN_QUEUE",
+                config.planning().workers(), config.planning().queue());
+    }
+
+    /** The grasp planner's room (tests look at it). */
+    WorkSlots planning() {
+        return planning;
     }
 
     void handle(HttpExchange ex) throws IOException {
@@ -101,6 +112,27 @@ final class StatementsHandler {
 
     private void update(HttpExchange ex, Params p, String update) throws IOException {
         UpdateRequest request = updateRequest(p, update, config.queryTimeoutSeconds());
+        if (request.plans()) {
+            // a plan waits for its place at most as long as it may run; a busy answer comes before any work
+            try {
+                planning.run(request.timeout(), () -> {
+                    try {
+                        write(request);
+                    } catch (IOException e) {
+                        throw new UncheckedIOException(e);
+                    }
+                    return null;
+                });
+            } catch (UncheckedIOException e) {
+                throw e.getCause();
+            }
+        } else {
+            write(request);
+        }
+        Exchanges.noContent(ex, 204);
+    }
+
+    private void write(UpdateRequest request) throws IOException {
         long start = System.nanoTime();
         try {
             Transactions.write(repository, conn -> {
@@ -111,12 +143,14 @@ final class StatementsHandler {
             // the request's own transaction: a timeout rolled everything back, and the answer says so
             throw ErrorResponses.forUpdate(e, request.timeout(), start);
         }
-        Exchanges.noContent(ex, 204);
     }
 
-    /** A checked update request: the text and the protocol parameters that change what it does. */
+    /**
+     * A checked update request: the text and the protocol parameters that change what it does; {@code plans}:
+     * it calls the grasp planner ({@code kbf:graspPlan}, as {@code planning/plan.ru} does).
+     */
     record UpdateRequest(String update, String baseUri, boolean infer, int timeout, Dataset dataset,
-                         Map<String, Value> bindings) {
+                         Map<String, Value> bindings, boolean plans) {
         /** Runs the update on {@code conn} (inside the caller's transaction); failures as RDF4J throws them. */
         void run(RepositoryConnection conn) {
             Update u = conn.prepareUpdate(QueryLanguage.SPARQL, update, baseUri);
@@ -154,7 +188,8 @@ final class StatementsHandler {
             }
         }
         return new UpdateRequest(update, base, p.bool("infer", true), timeout,
-                ProtocolParameters.updateDataset(p, parsed), ProtocolParameters.bindings(p));
+                ProtocolParameters.updateDataset(p, parsed), ProtocolParameters.bindings(p),
+                RequestGuards.calls(parsed, KBF.GRASP_PLAN));
     }
 
     private void delete(HttpExchange ex, Params p) throws IOException {

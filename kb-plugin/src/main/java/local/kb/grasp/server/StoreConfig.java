@@ -25,10 +25,25 @@ import java.util.function.Function;
  * @param allowedHosts        host names answered besides the bind address, {@code localhost} and IP addresses
  *                            ({@code ALLOWED_HOSTS}, comma separated; {@code .example.org} = the domain and its
  *                            subdomains, {@code *} = any), see {@link CrossSiteGuard}
+ * @param planning            how many grasp plans run at once and how many wait ({@code PLAN_WORKERS}, default
+ *                            half the cores, at least 1; {@code PLAN_QUEUE}, default 8), see {@link WorkSlots}
  */
 public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDir, Path staticDir,
                           int queryTimeoutSeconds, long maxBodyBytes, Set<String> corsOrigins, int threads,
-                          Set<String> allowedHosts) {
+                          Set<String> allowedHosts, PlanningLimits planning) {
+
+    /** The grasp planner's room ({@link WorkSlots}): plans running at once, plans waiting. */
+    public record PlanningLimits(int workers, int queue) {
+        public PlanningLimits {
+            if (workers < 1) throw new IllegalArgumentException("PLAN_WORKERS must be >= 1");
+            if (queue < 0) throw new IllegalArgumentException("PLAN_QUEUE must be >= 0");
+        }
+
+        /** Half the cores plan (a plan keeps one core busy), the others answer reads, annotation and deletes. */
+        public static PlanningLimits defaults() {
+            return new PlanningLimits(Math.max(1, Runtime.getRuntime().availableProcessors() / 2), 8);
+        }
+    }
 
     public static final String REPOSITORY_ID = "kb";
     public static final int DEFAULT_PORT = 7200;
@@ -40,6 +55,7 @@ public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDi
         if (queryTimeoutSeconds < 1) throw new IllegalArgumentException("QUERY_TIMEOUT_SECONDS must be >= 1");
         if (maxBodyBytes < 1) throw new IllegalArgumentException("MAX_BODY_BYTES must be >= 1");
         if (threads < 1) throw new IllegalArgumentException("HTTP_THREADS must be >= 1");
+        if (planning == null) planning = PlanningLimits.defaults();
         corsOrigins = Set.copyOf(corsOrigins);
         allowedHosts = Set.copyOf(allowedHosts);
     }
@@ -85,7 +101,10 @@ public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDi
         int threads = intValue("HTTP_THREADS", get.apply("HTTP_THREADS"), 8);
         Set<String> hosts = new LinkedHashSet<>();
         list(get.apply("ALLOWED_HOSTS")).map(h -> h.toLowerCase(java.util.Locale.ROOT)).forEach(hosts::add);
-        return new StoreConfig(host, port, dataDir, ontologies, staticDir, timeout, maxBody, cors, threads, hosts);
+        PlanningLimits dflt = PlanningLimits.defaults();
+        PlanningLimits planning = new PlanningLimits(intValue("PLAN_WORKERS", get.apply("PLAN_WORKERS"), dflt.workers()),
+                intValue("PLAN_QUEUE", get.apply("PLAN_QUEUE"), dflt.queue()));
+        return new StoreConfig(host, port, dataDir, ontologies, staticDir, timeout, maxBody, cors, threads, hosts, planning);
     }
 
     /** The non-empty, trimmed items of a comma-separated value (none when unset). */
@@ -96,19 +115,21 @@ public record StoreConfig(String host, int port, Path dataDir, Path ontologiesDi
 
     /** Defaults for tests: loopback, ephemeral port, the given data and ontology folders, no GUI files. */
     public static StoreConfig forTests(Path dataDir, Path ontologiesDir) {
-        return new StoreConfig(DEFAULT_HOST, 0, dataDir, ontologiesDir, null, 30, DEFAULT_MAX_BODY_BYTES, Set.of(), 8, Set.of());
+        return new StoreConfig(DEFAULT_HOST, 0, dataDir, ontologiesDir, null, 30, DEFAULT_MAX_BODY_BYTES, Set.of(), 8, Set.of(), PlanningLimits.defaults());
     }
 
-    public StoreConfig withHost(String h) { return new StoreConfig(h, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
-    public StoreConfig withPort(int p) { return new StoreConfig(host, p, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
-    public StoreConfig withDataDir(Path d) { return new StoreConfig(host, port, d, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
-    public StoreConfig withOntologiesDir(Path o) { return new StoreConfig(host, port, dataDir, o, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
-    public StoreConfig withStaticDir(Path s) { return new StoreConfig(host, port, dataDir, ontologiesDir, s, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts); }
-    public StoreConfig withQueryTimeoutSeconds(int t) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, t, maxBodyBytes, corsOrigins, threads, allowedHosts); }
-    public StoreConfig withMaxBodyBytes(long m) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, m, corsOrigins, threads, allowedHosts); }
-    public StoreConfig withCorsOrigins(Set<String> c) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, c, threads, allowedHosts); }
-    public StoreConfig withThreads(int n) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, n, allowedHosts); }
-    public StoreConfig withAllowedHosts(Set<String> a) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, a); }
+    public StoreConfig withHost(String h) { return new StoreConfig(h, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts, planning); }
+    public StoreConfig withPort(int p) { return new StoreConfig(host, p, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts, planning); }
+    public StoreConfig withDataDir(Path d) { return new StoreConfig(host, port, d, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts, planning); }
+    public StoreConfig withOntologiesDir(Path o) { return new StoreConfig(host, port, dataDir, o, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts, planning); }
+    public StoreConfig withStaticDir(Path s) { return new StoreConfig(host, port, dataDir, ontologiesDir, s, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts, planning); }
+    public StoreConfig withQueryTimeoutSeconds(int t) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, t, maxBodyBytes, corsOrigins, threads, allowedHosts, planning); }
+    public StoreConfig withMaxBodyBytes(long m) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, m, corsOrigins, threads, allowedHosts, planning); }
+    public StoreConfig withCorsOrigins(Set<String> c) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, c, threads, allowedHosts, planning); }
+    public StoreConfig withThreads(int n) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, n, allowedHosts, planning); }
+    public StoreConfig withAllowedHosts(Set<String> a) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, a, planning); }
+
+    public StoreConfig withPlanning(PlanningLimits p) { return new StoreConfig(host, port, dataDir, ontologiesDir, staticDir, queryTimeoutSeconds, maxBodyBytes, corsOrigins, threads, allowedHosts, p); }
 
     private static String orDefault(String v, String d) { return v == null ? d : v; }
 

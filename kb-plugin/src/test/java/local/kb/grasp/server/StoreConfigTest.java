@@ -45,6 +45,20 @@ class StoreConfigTest {
     }
 
     @Test
+    void planningRoom() {
+        StoreConfig.PlanningLimits dflt = StoreConfig.from(name -> null).planning();
+        // by hand: half the cores plan, at least one; eight wait
+        assertEquals(Math.max(1, Runtime.getRuntime().availableProcessors() / 2), dflt.workers());
+        assertEquals(8, dflt.queue());
+        StoreConfig c = StoreConfig.from(Map.of("PLAN_WORKERS", "3", "PLAN_QUEUE", "0")::get);
+        assertEquals(new StoreConfig.PlanningLimits(3, 0), c.planning());
+        assertEquals("PLAN_WORKERS must be >= 1", assertThrows(IllegalArgumentException.class,
+                () -> StoreConfig.from(Map.of("PLAN_WORKERS", "0")::get)).getMessage());
+        assertEquals("PLAN_QUEUE must be a number, got 'many'", assertThrows(IllegalArgumentException.class,
+                () -> StoreConfig.from(Map.of("PLAN_QUEUE", "many")::get)).getMessage());
+    }
+
+    @Test
     void systemPropertiesWin() {
         System.setProperty("QUERY_TIMEOUT_SECONDS", "7");
         try {
