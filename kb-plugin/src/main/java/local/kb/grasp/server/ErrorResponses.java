@@ -91,8 +91,24 @@ final class ErrorResponses {
         if (!storeFault && t instanceof QueryEvaluationException) {
             return new ApiException(400, "query evaluation failed: " + t.getMessage());
         }
-        LOG.log(Level.SEVERE, "request failed", t);
+        if (clientGone(t)) {
+            // the browser navigated away or gave up mid-answer: nothing failed here, and no one reads the answer
+            LOG.info("the client closed the connection before its answer was written (" + rootMessage(t) + ")");
+        } else {
+            LOG.log(Level.SEVERE, "request failed", t);
+        }
         return new ApiException(500, "internal server error (details are in the server log)");
+    }
+
+    /** Whether {@code t} comes from writing to a connection the client has closed. */
+    static boolean clientGone(Throwable t) {
+        for (Throwable c = t; c != null; c = c.getCause() == c ? null : c.getCause()) {
+            if (c instanceof IOException && c.getMessage() != null
+                    && (c.getMessage().contains("Broken pipe") || c.getMessage().startsWith("Connection reset"))) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /**

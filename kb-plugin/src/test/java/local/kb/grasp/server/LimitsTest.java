@@ -106,6 +106,15 @@ class LimitsTest {
     }
 
     @Test
+    void aClientThatLeftIsNotAServerFailure() {
+        // writing to a connection the browser closed: the answer is lost either way, and the log should not cry SEVERE
+        assertTrue(ErrorResponses.clientGone(new java.io.IOException("Broken pipe")));
+        assertTrue(ErrorResponses.clientGone(new RuntimeException(new java.io.IOException("Connection reset by peer"))));
+        assertTrue(!ErrorResponses.clientGone(new java.io.IOException("No space left on device")));
+        assertTrue(!ErrorResponses.clientGone(new RuntimeException("Broken pipe")), "only an I/O error of the connection");
+    }
+
+    @Test
     void bodyOverTheLimitIs413() throws Exception {
         try (ServerFixture f = new ServerFixture(c -> c.withMaxBodyBytes(1000))) {
             long before = f.size();
