@@ -147,12 +147,17 @@ const playwright = {
     // always build: the e2e tests run against the GUI the server serves
     if ((await exec(npm, ['run', 'build'], { cwd: frontend })) !== 0) return { passed: 0, failed: 0, skipped: 0, ok: false };
     const report = join(frontend, 'test-results', 'playwright.json');
+    // written by e2e/global-setup.ts when the run ends: the server's log lines of store trouble
+    const storeLog = join(frontend, 'test-results', 'store-log-check.json');
     rmSync(report, { force: true });
+    rmSync(storeLog, { force: true });
     const code = await exec(npm, ['run', 'test:e2e'], { cwd: frontend });
     const r = readJson(report);
     if (!r || !r.stats) return { passed: 0, failed: 0, skipped: 0, ok: false };
     const s = r.stats;
-    return { passed: s.expected + (s.flaky ?? 0), failed: s.unexpected, skipped: s.skipped, ok: code === 0 };
+    const trouble = readJson(storeLog)?.trouble ?? [];
+    if (trouble.length) console.log(`The store's log told of LMDB trouble during the run (counted as 1 failed test):\n  ${trouble.join('\n  ')}`);
+    return { passed: s.expected + (s.flaky ?? 0), failed: s.unexpected + (trouble.length ? 1 : 0), skipped: s.skipped, ok: code === 0 };
   },
 };
 

@@ -1,4 +1,5 @@
-import { rmSync } from 'node:fs';
+import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 // @ts-expect-error plain JavaScript module, shared with bench/bench.mjs
 import { makeStepSamples, startServer } from './server.mjs';
 
@@ -15,7 +16,16 @@ export default async function globalSetup(): Promise<() => Promise<void>> {
   process.env['E2E_BASE_URL'] = server.url;
   console.log(`knowledge base server for the tests: ${server.url}; STEP samples in ${samples}`);
   return async () => {
+    // the store's own log is checked too: an LMDB read that failed is a failure of the run even where a test
+    // passed (a plan the GUI sent again, say); scripts/test.mjs counts it as a failed test
+    const trouble: string[] = server.storeTrouble();
     await server.stop();
     rmSync(samples, { recursive: true, force: true });
+    mkdirSync('test-results', { recursive: true });
+    writeFileSync(join('test-results', 'store-log-check.json'), JSON.stringify({ trouble }, null, 1));
+    if (trouble.length) {
+      throw new Error(`the store logged ${trouble.length} line(s) of LMDB trouble during the run (run again with `
+        + `E2E_SERVER_LOG=<file> for the whole log; docs/upgrading-rdf4j.md, section 3):\n${trouble.join('\n')}`);
+    }
   };
 }

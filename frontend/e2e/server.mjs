@@ -102,6 +102,10 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
   }
   return {
     url,
+    /** The server's log lines that tell of store trouble (RDF4J's LMDB failing a read), at most 20. */
+    storeTrouble() {
+      return log.split('\n').filter((l) => STORE_TROUBLE.test(l)).slice(0, 20);
+    },
     async stop() {
       if (child.exitCode === null) {
         const exited = new Promise((r) => child.once('exit', r));
@@ -113,6 +117,12 @@ export async function startServer(staticDir = join(root, 'frontend', 'dist', 'br
     },
   };
 }
+
+/**
+ * What RDF4J 5.2.0's LMDB store logs when a read fails (docs/upgrading-rdf4j.md, section 3): a line of these in
+ * an e2e run is a failure of the store, whatever the tests saw.
+ */
+const STORE_TROUBLE = /Possible LMDB error|Failed to get statements|Unable to get statements/;
 
 /**
  * Starts the STEP import on its own (`StepImportServer`, as it runs beside a stock RDF4J Server,
