@@ -14,7 +14,6 @@ import org.eclipse.rdf4j.rio.RDFFormat;
 import local.kb.grasp.vocab.KBF;
 
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.charset.Charset;
 import java.nio.charset.StandardCharsets;
 import java.util.Map;
@@ -114,18 +113,10 @@ final class StatementsHandler {
         UpdateRequest request = updateRequest(p, update, config.queryTimeoutSeconds());
         if (request.plans()) {
             // a plan waits for its place at most as long as it may run; a busy answer comes before any work
-            try {
-                planning.run(request.timeout(), () -> {
-                    try {
-                        write(request);
-                    } catch (IOException e) {
-                        throw new UncheckedIOException(e);
-                    }
-                    return null;
-                });
-            } catch (UncheckedIOException e) {
-                throw e.getCause();
-            }
+            planning.run(request.timeout(), () -> {
+                write(request);
+                return null;
+            });
         } else {
             write(request);
         }

@@ -3,7 +3,7 @@ package local.kb.grasp.server;
 import java.util.concurrent.Semaphore;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
-import java.util.function.Supplier;
+import java.io.IOException;
 
 /**
  * A room of its own for one kind of heavy request: at most {@code workers} run at once, at most
@@ -40,17 +40,22 @@ final class WorkSlots {
         this.places = new Semaphore(workers, true);
     }
 
+    /** What runs in a place (a request's work: it may fail on the connection). */
+    interface Work<T> {
+        T run() throws IOException;
+    }
+
     /**
      * Runs {@code work} in a place, waiting for one at most {@code waitSeconds}.
      *
      * @throws ApiException 503 with Retry-After when all places are taken and the queue is full, or the wait
      *                      ran out; the work has not started then
      */
-    <T> T run(int waitSeconds, Supplier<T> work) {
+    <T> T run(int waitSeconds, Work<T> work) throws IOException {
         acquire(waitSeconds);
         long start = System.nanoTime();
         try {
-            return work.get();
+            return work.run();
         } finally {
             record((System.nanoTime() - start) / 1e9);
             places.release();
@@ -96,12 +101,7 @@ final class WorkSlots {
         meanSeconds = m == 0 ? seconds : 0.7 * m + 0.3 * seconds;
     }
 
-    /** Requests running now (for tests and the log). */
-    int running() {
-        return workers - places.availablePermits();
-    }
-
-    /** Requests waiting for a place now. */
+    /** Requests waiting for a place now (tests wait for a request to queue). */
     int waiting() {
         return waiting.get();
     }

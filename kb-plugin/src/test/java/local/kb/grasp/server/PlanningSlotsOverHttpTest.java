@@ -59,11 +59,7 @@ class PlanningSlotsOverHttpTest {
 
     @Test
     void aFullRoomAnswers503WithRetryAfterWhileReadsAndOtherUpdatesGoOn() throws Exception {
-        CountDownLatch held = new CountDownLatch(1);
-        CountDownLatch release = new CountDownLatch(1);
-        CompletableFuture<Void> holder = hold(held, release);
-        try {
-            assertTrue(held.await(10, TimeUnit.SECONDS));
+        withThePlaceHeld(release -> {
             // the first plan waits for the place (the queue holds one)
             CompletableFuture<HttpResponse<String>> waitingPlan = HTTP.sendAsync(plan(""), HttpResponse.BodyHandlers.ofString());
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
@@ -92,19 +88,12 @@ class PlanningSlotsOverHttpTest {
             assertEquals(204, planned.statusCode(), planned.body());
             // by hand: a cube has three pairs of parallel faces, one mode each with the Schunk
             assertEquals(3, modes());
-        } finally {
-            release.countDown();
-            holder.get(60, TimeUnit.SECONDS);
-        }
+        });
     }
 
     @Test
     void aPlanThatWaitsBeyondItsTimeLimitIsRefusedNotRunLate() throws Exception {
-        CountDownLatch held = new CountDownLatch(1);
-        CountDownLatch release = new CountDownLatch(1);
-        CompletableFuture<Void> holder = hold(held, release);
-        try {
-            assertTrue(held.await(10, TimeUnit.SECONDS));
+        withThePlaceHeld(release -> {
             long start = System.nanoTime();
             HttpResponse<String> refused = HTTP.send(plan("?timeout=1"), HttpResponse.BodyHandlers.ofString());
             double seconds = (System.nanoTime() - start) / 1e9;
@@ -113,23 +102,39 @@ class PlanningSlotsOverHttpTest {
             assertTrue(refused.body().contains("finished within 1 s"), refused.body());
             assertTrue(refused.headers().firstValue("Retry-After").isPresent());
             assertEquals(0, server.planning().waiting(), "it left the queue");
+        });
+    }
+
+    interface WhileHeld {
+        void run(CountDownLatch release) throws Exception;
+    }
+
+    /** Runs {@code body} while a thread of the test's own holds the room's one place (until {@code release}). */
+    private static void withThePlaceHeld(WhileHeld body) throws Exception {
+        CountDownLatch held = new CountDownLatch(1);
+        CountDownLatch release = new CountDownLatch(1);
+        CompletableFuture<Void> holder = CompletableFuture.runAsync(() -> {
+            try {
+                server.planning().run(30, () -> {
+                    held.countDown();
+                    try {
+                        release.await(60, TimeUnit.SECONDS);
+                    } catch (InterruptedException e) {
+                        Thread.currentThread().interrupt();
+                    }
+                    return null;
+                });
+            } catch (java.io.IOException e) {
+                throw new java.io.UncheckedIOException(e);
+            }
+        });
+        try {
+            assertTrue(held.await(10, TimeUnit.SECONDS));
+            body.run(release);
         } finally {
             release.countDown();
             holder.get(60, TimeUnit.SECONDS);
         }
-    }
-
-    /** Takes the room's one place on a thread of the test's own until {@code release}. */
-    private static CompletableFuture<Void> hold(CountDownLatch held, CountDownLatch release) {
-        return CompletableFuture.runAsync(() -> server.planning().run(30, () -> {
-            held.countDown();
-            try {
-                release.await(60, TimeUnit.SECONDS);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-            return null;
-        }));
     }
 
     private static HttpRequest plan(String query) {
