@@ -86,8 +86,12 @@ test('operator flow: pick a cube, mark a face noGrasp, annotate, plan with the S
   await expect(matches.first()).toContainText('0.91');
   await matches.first().click();
   await expect(page).toHaveURL(/match=/);
-  // the chosen match, by its faces (the score view may order two matches of equal feasibility otherwise)
-  const chosenFaces = /Part: (Face \d+ \+ Face \d+)/.exec((await matches.first().textContent()) ?? '')![1];
+  // the chosen match, by its faces (the score view may order two matches of equal feasibility otherwise);
+  // read from the pressed one, not from the first: the plan may arrive after the click and put an
+  // executable match first (CI once read the other match's faces here)
+  const chosen = page.locator('[data-testid="match"][aria-pressed="true"]');
+  await expect(chosen).toHaveCount(1);
+  const chosenFaces = /Part: (Face \d+ \+ Face \d+)/.exec((await chosen.textContent()) ?? '')![1];
   await rendered(page);
   await page.waitForFunction(() => !document.querySelector('.progress'));
   await page.waitForTimeout(500);
