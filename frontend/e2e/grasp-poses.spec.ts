@@ -122,31 +122,33 @@ test('a valid match that is not executable says why in words, with the colliding
     + 'top of each other: one finger would have to go under the part, into the table (rest the part on another face to grip these)');
   await deletePart(cube.iri);
 
-  // the V-notch on an upright Ø40 × 50 mm cylinder (a copy of the demo part, standing as drawn): the
-  // left finger's notch ends in a cap above its solid pin, and coming down over the cylinder the pin
-  // is where the cylinder is (the pre-grasp opening keeps it 10 mm off): every pose collides at the grasp
-  const cylinder = await addDemoCopy('cylinder-basic', 'CylinderBasic', 'E2EPoseNotch', 'E2E notched cylinder');
-  await annotate(cylinder.iri);
-  await page.goto(planner(cylinder.iri, '&view=score'));
-  await expect(page.getByTestId('plan-status')).toContainText('1 of 3 valid matches executable', { timeout: 90_000 });
-  const notch = page.getByTestId('match').filter({ hasText: 'V-shaped notch' });
-  await expect(notch.getByTestId('not-executable-line')).toHaveText('✗ not executable: the left finger hits the part at the grasp');
+  // the V-notch on the flange of the flanged shaft (a copy of the demo part, standing as drawn on its
+  // Ø60 × 10 mm flange, the Ø20 mm shaft up to 70 mm): the notches close on the flange from above, the
+  // fingers are 60 mm long, so the gripper body comes down onto the shaft's top: every pose collides.
+  // Valid: the two flat pairs (flat on top of each other), the V-notch and the flat pads on the flange
+  // and on the shaft; executable: the V-notch and the flat pads on the shaft
+  const shaft = await addDemoCopy('flanged-shaft', 'FlangedShaft', 'E2EPoseNotch', 'E2E flanged shaft');
+  await annotate(shaft.iri);
+  await page.goto(planner(shaft.iri, '&view=score'));
+  await expect(page.getByTestId('plan-status')).toContainText('2 of 6 valid matches executable', { timeout: 90_000 });
+  const notch = match(page, 'Face 2').filter({ hasText: 'V-shaped notch' });
+  await expect(notch.getByTestId('not-executable-line')).toHaveText('✗ not executable: the body hits the part at the grasp');
   await notch.click();
   const card = page.getByTestId('grasp');
   const why = card.getByTestId('not-executable');
   await expect(why).toContainText(/✗ Not executable\. None of the \d+ candidate poses is free of collisions:/);
-  await expect(why.locator('.cause').first()).toHaveText(/^the left finger hits the part at the grasp: \d+ poses, e\.g\. approaching from above$/);
-  await expect(card.getByTestId('pose-reason')).toContainText(/finger in magenta\)\.$/);
+  await expect(why.locator('.cause').first()).toHaveText(/^the body hits the part at the grasp: \d+ poses, e\.g\. approaching from above$/);
+  await expect(card.getByTestId('pose-reason')).toContainText(/body in magenta\)\.$/);
   // the pose drawn is not executable: no score to compare with executable poses, no rank among them
   await expect(card.getByTestId('pose-score')).toHaveText('none: not executable (the pose that came closest, shown to say why)');
   await expect(card.getByTestId('pose-rank')).toHaveCount(0);
   await expect(card.getByTestId('save-grasp')).toBeDisabled();
-  await expect(page.locator('app-part-viewer .legend')).toContainText('colliding link (left finger)');
+  await expect(page.locator('app-part-viewer .legend')).toContainText('colliding link (body)');
   await settled(page);
   expect((await gripperStats(page)).magenta).toBeGreaterThan(50);
   await page.screenshot({ path: `${shots}/21-planner-not-executable.png` });
   await expectAccessible(page, 'the Grasp Planner with a match that is not executable');
-  await deletePart(cylinder.iri);
+  await deletePart(shaft.iri);
 });
 
 test('a noGrasp change drops the plan; the planner plans the part again; "Plan again" replans', async ({ page }) => {

@@ -17,8 +17,12 @@ import local.kb.grasp.vocab.SWDL;
  * inner face x = 0 (towards the object, +x), outer face x = −10. A 90° V-notch runs along z in the inner
  * face: apex (−5,0), flanks through (0,−5) and (0,5), normals (1,±1)/√2. On z ∈ [40,60] a pin, a half
  * cylinder of radius 8 about the z axis on the outer side (x ≤ 0), flat side in the inner plane: closed
- * fingers form one cylinder of radius 8. Left finger: the pin is solid, so the notch ends at z = 40 in a
- * cap face (triangle, normal −z); right finger: the notch runs through the pin to the tip.
+ * fingers form one cylinder of radius 8. Both notches run through the pin to the tip, where a shaft
+ * enters them. Right finger: the notch runs the whole length, from the jaw. Left finger: the notch is
+ * capped at z = 10 (a triangle, normal +z, towards the tip) — the thesis's capped notch, which stops a
+ * shaft end 50 mm deep in the fingers (a restriction along the shaft). An earlier model capped it at
+ * z = 40 with the pin solid beyond: the pin then stood in the way of every shaft, since a shaft can
+ * only come in from the tip.
  */
 public final class Grippers {
     public static final String SCHUNK = SMEROBOTICS.NAMESPACE + "SchunkWSG50-110Gearbox";
@@ -49,47 +53,50 @@ public final class Grippers {
 
     private static Vec3 v(double x, double y, double z) { return new Vec3(x, y, z); }
 
-    /** The finger solid; face numbers: see {@link #leftFingerFaces} / {@link #rightFingerFaces}. */
+    /** Where the left finger's notch is capped (finger frame z, mm): 50 mm below the tip. */
+    public static final double NOTCH_CAP_Z = 10;
+
+    /** The finger solid; face numbers: see {@link #LEFT_INNER} / {@link #RIGHT_INNER}. */
     public static Brep finger(boolean capped) {
         Brep b = new Brep();
         double zp = 40, zt = 60;
         Vec3 a0 = v(-10, -20, 0), b0 = v(0, -20, 0), c0 = v(0, -5, 0), d0 = v(-5, 0, 0), e0 = v(0, 5, 0),
                 f0 = v(0, 20, 0), g0 = v(-10, 20, 0);
-        Vec3 a4 = v(-10, -20, zp), b4 = v(0, -20, zp), c4 = v(0, -5, zp), d4 = v(-5, 0, zp), e4 = v(0, 5, zp),
+        Vec3 a4 = v(-10, -20, zp), b4 = v(0, -20, zp),
                 f4 = v(0, 20, zp), g4 = v(-10, 20, zp), h4 = v(0, -8, zp), k4 = v(0, 8, zp);
         Vec3 c6 = v(0, -5, zt), d6 = v(-5, 0, zt), e6 = v(0, 5, zt), h6 = v(0, -8, zt), k6 = v(0, 8, zt);
-        double zn = capped ? zp : zt; // where the notch ends
-        Vec3 cn = v(0, -5, zn), dn = v(-5, 0, zn), en = v(0, 5, zn);
+        double zc = capped ? NOTCH_CAP_Z : 0; // where the notch starts
+        Vec3 cc = v(0, -5, zc), dc = v(-5, 0, zc), ec = v(0, 5, zc);
         Vec3 pinX = Vec3.X.neg(); // angle −π/2 at (0,8), 0 at (−8,0), π/2 at (0,−8)
         Brep.Edge arc4 = b.arc(v(0, 0, zp), Vec3.Z, pinX, 8, -Math.PI / 2, Math.PI / 2);
         Brep.Edge arc6 = b.arc(v(0, 0, zt), Vec3.Z, pinX, 8, -Math.PI / 2, Math.PI / 2);
         Vec3 n1 = v(1, 1, 0).normalize(), n2 = v(1, -1, 0).normalize();
 
-        b.polygonFace(Vec3.Z.neg(), false, a0, b0, c0, d0, e0, f0, g0);          // 1 jaw side
+        if (capped) {
+            b.polygonFace(Vec3.Z.neg(), false, a0, b0, f0, g0);                  // 1 jaw side
+        } else {
+            b.polygonFace(Vec3.Z.neg(), false, a0, b0, c0, d0, e0, f0, g0);      // 1 jaw side
+        }
         b.polygonFace(Vec3.X.neg(), false, a0, g0, g4, a4);                      // 2 outer
         b.polygonFace(Vec3.Y.neg(), false, a0, b0, b4, a4);                      // 3 side −y
         b.polygonFace(Vec3.Y, false, f0, g0, g4, f4);                            // 4 side +y
         if (capped) {
-            b.polygonFace(Vec3.X, false, b0, c0, c4, e4, e0, f0, f4, k4, k6, h6, h4, b4); // 5 inner
-            b.polygonFace(n1, false, c0, d0, dn, cn);                            // 6 notch flank
-            b.polygonFace(n2, false, d0, e0, en, dn);                            // 7 notch flank
-            b.polygonFace(Vec3.Z.neg(), false, c4, d4, e4);                      // 8 cap
+            b.polygonFace(Vec3.X, false, b0, f0, f4, k4, k6, e6, ec, cc, c6, h6, h4, b4); // 5 inner
+            b.polygonFace(n1, false, cc, dc, d6, c6);                            // 6 notch flank
+            b.polygonFace(n2, false, dc, ec, e6, d6);                            // 7 notch flank
+            b.polygonFace(Vec3.Z, false, cc, dc, ec);                            // 8 cap
         } else {
             b.polygonFace(Vec3.X, false, b0, c0, c6, h6, h4, b4);                // 5 inner, y < 0
             b.polygonFace(Vec3.X, false, e0, f0, f4, k4, k6, e6);                // 6 inner, y > 0
-            b.polygonFace(n1, false, c0, d0, dn, cn);                            // 7 notch flank
-            b.polygonFace(n2, false, d0, e0, en, dn);                            // 8 notch flank
+            b.polygonFace(n1, false, c0, d0, d6, c6);                            // 7 notch flank
+            b.polygonFace(n2, false, d0, e0, e6, d6);                            // 8 notch flank
         }
         b.planarFace(Vec3.Z, false, null, List.of(List.of(b.line(a4, b4), b.line(b4, h4), arc4,
                 b.line(k4, f4), b.line(f4, g4), b.line(g4, a4))));                // 9 plate end
         b.cylindricalFace(v(0, 0, zp), Vec3.Z, pinX, 8, true, arc4, arc6,
                 b.line(h4, h6), b.line(k4, k6));                                  // 10 pin
-        if (capped) {
-            b.planarFace(Vec3.Z, false, null, List.of(List.of(arc6, b.line(h6, k6))));     // 11 tip
-        } else {
-            b.planarFace(Vec3.Z, false, null, List.of(List.of(arc6, b.line(h6, c6), b.line(c6, d6),
-                    b.line(d6, e6), b.line(e6, k6))));                            // 11 tip
-        }
+        b.planarFace(Vec3.Z, false, null, List.of(List.of(arc6, b.line(h6, c6), b.line(c6, d6),
+                b.line(d6, e6), b.line(e6, k6))));                                // 11 tip
         return b;
     }
 

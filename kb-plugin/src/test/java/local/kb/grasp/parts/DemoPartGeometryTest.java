@@ -167,20 +167,28 @@ class DemoPartGeometryTest {
 
     @Test
     void fingerFaceAreas() {
-        // left (capped) finger, numbers from the finger geometry in Grippers' class comment
+        // numbers from the finger geometry in Grippers' class comment: the left finger's notch (10 mm
+        // wide in the inner face, 5 mm deep) runs from its cap at z = 10 to the tip, the right one's from the jaw
         Brep left = Grippers.finger(true), right = Grippers.finger(false);
         double plateSide = 10 * 40, halfDisc = PI * 64 / 2, notchTri = 25;
-        double innerLeft = 40 * 40 - 10 * 40 + 16 * 20;
-        assertEquals(innerLeft, left.face(5).triangulatedArea(), innerLeft * 5e-4);
-        assertEquals(40 * 40 - 10 * 40 + 16 * 20 - 10 * 20, right.face(5).triangulatedArea() + right.face(6).triangulatedArea(), 1e-6);
+        // inner plane: the plate's 40 × 40 and the pin's flat 16 × 20, less the notch's 10 mm strip
+        double innerLeft = 40 * 40 + 16 * 20 - 10 * 50;
+        assertEquals(innerLeft, left.face(5).triangulatedArea(), 1e-6);
+        assertEquals(40 * 40 + 16 * 20 - 10 * 60, right.face(5).triangulatedArea() + right.face(6).triangulatedArea(), 1e-6);
         assertEquals(plateSide, left.face(3).triangulatedArea(), 1e-6);
+        assertEquals(40 * 10, left.face(1).triangulatedArea(), 1e-6);
+        assertEquals(40 * 10 - notchTri, right.face(1).triangulatedArea(), 1e-6);
         assertEquals(notchTri, left.face(8).triangulatedArea(), 1e-9);
-        assertEquals(5 * Math.sqrt(2) * 40, left.face(6).triangulatedArea(), 1e-6);
+        assertEquals(5 * Math.sqrt(2) * 50, left.face(6).triangulatedArea(), 1e-6);
         assertEquals(5 * Math.sqrt(2) * 60, right.face(7).triangulatedArea(), 1e-6);
         assertEquals(PI * 8 * 20, left.face(10).triangulatedArea(), PI * 8 * 20 * 5e-4);
-        assertEquals(halfDisc, left.face(11).triangulatedArea(), halfDisc * 5e-4);
+        assertEquals(halfDisc - notchTri, left.face(11).triangulatedArea(), halfDisc * 5e-4);
         assertEquals(halfDisc - notchTri, right.face(11).triangulatedArea(), halfDisc * 5e-4);
         assertEquals(400 - halfDisc, left.face(9).triangulatedArea(), halfDisc * 5e-4);
+        // the cap faces the tip: a shaft coming in from there stops on it
+        Vec3[] cap = left.face(8).triangles.get(0);
+        assertEquals(10, cap[0].z(), 1e-12);
+        assertTrue(cap[1].sub(cap[0]).cross(cap[2].sub(cap[0])).z() > 0, "the cap's outward normal is +z");
     }
 
     @Test

@@ -56,10 +56,10 @@ class GraspsPeopleTakeTest {
     /**
      * The nut is 8 mm tall, the fingers' flat pads 40 mm wide and 60 mm long. By hand, from straight
      * above: the tips stop 1 mm above the table, so the pads touch the flats over 8 − 1 = 7 mm of
-     * height. Across, a flat is 17/√3 = 9.815 mm wide; the left finger's pad is 16 mm wide at its tip
-     * and covers it, the right finger's notch runs through its tip and leaves two strips 3 mm wide
-     * (|y| from 5 to 8 mm): placed beside the notch, one strip lies whole on the flat: 3 × 7 = 21 mm²,
-     * above the 20 mm² the planner asks for.
+     * height. Across, a flat is 17/√3 = 9.815 mm wide; each finger's pad is 16 mm wide at its tip, and
+     * the notches run through both tips and leave two strips 3 mm wide (|y| from 5 to 8 mm): placed
+     * beside the notch, one strip lies whole on the flat: 3 × 7 = 21 mm², above the 20 mm² the planner
+     * asks for.
      */
     @Test
     void eachPairOfTheHexNutsFlatsIsHeldFromAboveWithTheTipsAboveTheTable() {
@@ -223,6 +223,51 @@ class GraspsPeopleTakeTest {
             }
         }
         assertTrue(byItsSide > 0, "the flat pads hold the upright cylinder by its side");
+        theVNotchHoldsTheUprightCylinderFromAbove();
+    }
+
+    /**
+     * The V-notches run along the fingers to their tips, so a shaft comes into them from the tip: the
+     * upright cylinder from above, along its axis. By hand: the tips stop 1 mm above the table, and the
+     * left finger's notch is capped 50 mm below its tip, which the cylinder's top (50 mm up) must not
+     * pass: every collision-free pose has the gripper's lowest point at least 1 mm up and the cap at
+     * or above 50 mm.
+     */
+    private void theVNotchHoldsTheUprightCylinderFromAbove() {
+        String cylNs = "http://kb.local/rest/kb/cad/upright-cylinder.owl#";
+        BindingSet row = modeOn(TestParts.UPRIGHT_CYLINDER, cylNs + "Face1", "VShapedNotch");
+        assertTrue(((Literal) row.getValue("isExecutable")).booleanValue(), "the V-notch: " + row.getValue("reason"));
+        Map<String, Map<String, double[]>> poses = links(row.getValue("mode").stringValue());
+        assertFalse(poses.isEmpty());
+        List<double[][]> cap = pad(FINGER_LEFT, 8);
+        for (Map.Entry<String, Map<String, double[]>> pose : poses.entrySet()) {
+            double[] a = approach(pose.getKey());
+            assertEquals(1, Math.abs(a[2]), 1e-9, pose.getKey() + ": approached along the axis");
+            double lowest = Double.POSITIVE_INFINITY;
+            for (Map.Entry<String, double[]> link : pose.getValue().entrySet()) {
+                for (double[][] t : placed(link.getValue(), shape(link.getKey()), new double[3])) {
+                    for (double[] c : t) {
+                        lowest = Math.min(lowest, c[2]);
+                    }
+                }
+            }
+            assertTrue(lowest >= TIP_CLEARANCE - 1e-6, pose.getKey() + ": the gripper's lowest point is " + lowest + " mm up");
+            for (double[][] t : placed(pose.getValue().get(PlanningStore.SCHUNK + "_FingerLeft"), cap, new double[3])) {
+                for (double[] c : t) {
+                    assertTrue(c[2] >= 50 - 1e-6, pose.getKey() + ": the notch's cap at " + c[2] + " mm, in the cylinder");
+                }
+            }
+        }
+    }
+
+    /** The Schunk mode of the capability (its IRI contains {@code capability}) on the face. */
+    private static BindingSet modeOn(String part, String face, String capability) {
+        for (BindingSet b : kb.forPair("planning/modes.rq", part, PlanningStore.SCHUNK)) {
+            if (b.getValue("faces").stringValue().equals(face) && b.getValue("capability").stringValue().contains(capability)) {
+                return b;
+            }
+        }
+        throw new AssertionError("no " + capability + " mode on " + face);
     }
 
     /**

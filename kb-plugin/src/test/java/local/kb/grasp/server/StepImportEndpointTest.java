@@ -264,6 +264,41 @@ class StepImportEndpointTest {
                 c("PlanarFaceOutwards", 400 * PI), c("PlanarFaceOutwards", 400 * PI)), conditions(cylinder));
         assertMatches(Map.of("PlanarParallelFromOutsideGrasp", new int[] {1, 0}, "VShapedNotchFromOutsideGrasp", new int[] {1, 0},
                 "PlanarParallelOnCylinderFromOutsideGrasp", new int[] {1, 0}), schunkMatches(cylinder));
+        theVNotchHoldsTheWholeCylinderStandingOnItsEnd(cylinder);
+    }
+
+    /**
+     * The operator stands the cylinder on an end disc (lying is more stable: the placement ranked 1;
+     * the two ends tie behind it) and plans: the V-notch on the whole lateral face is executable, with
+     * poses (the notches come down over it from above). On one half, no shaft grasp ever was.
+     */
+    private static void theVNotchHoldsTheWholeCylinderStandingOnItsEnd(String cylinder) throws Exception {
+        String end = null;
+        for (BindingSet b : select(SparqlFiles.appendValues(FILES.read("planning/placements.rq"), "?object",
+                List.of("<" + cylinder + ">")))) {
+            if (Integer.parseInt(b.getValue("rank").stringValue()) > 1) {
+                end = b.getValue("placement").stringValue();
+            }
+        }
+        assertTrue(end != null, "a placement on an end disc");
+        HttpResponse<String> chosen = f.post("/repositories/kb/statements?infer=false", "application/sparql-update",
+                SparqlFiles.restrictRows(FILES.read("planning/choose-placement.ru"), "(?object ?placement)",
+                        List.of("(<" + cylinder + "> <" + end + ">)")), "application/json");
+        assertEquals(204, chosen.statusCode(), chosen.body());
+        HttpResponse<String> planned = f.post("/repositories/kb/statements?infer=false", "application/sparql-update",
+                local.kb.grasp.planning.GraspPlanner.planUpdate(FILES, cylinder, SCHUNK), "application/json");
+        assertEquals(204, planned.statusCode(), planned.body());
+        boolean notch = false;
+        for (BindingSet b : select(SparqlFiles.appendValues(FILES.read("planning/modes.rq"), "(?object ?gripper)",
+                List.of("(<" + cylinder + "> <" + SCHUNK + ">)")))) {
+            if (b.getValue("capability").stringValue().contains("VShapedNotchFromOutsideGrasp")) {
+                assertEquals("true", b.getValue("isExecutable").stringValue(), String.valueOf(b.getValue("reason")));
+                assertTrue(Integer.parseInt(b.getValue("poseCount").stringValue()) > 0);
+                assertEquals(end, b.getValue("placement").stringValue());
+                notch = true;
+            }
+        }
+        assertTrue(notch, "a V-notch grasp on the cylinder");
     }
 
     /**
