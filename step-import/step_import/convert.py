@@ -341,6 +341,14 @@ def _report(label: str, stats: PartStats) -> list[str]:
         kinds = ", ".join(f"{k} {WORDS[kind][k != 1]}" for kind, k in sorted(stats.recognised_as.items(), key=lambda e: (-e[1], e[0])))
         lines.append(f'{label}: {n} face{"s" if n != 1 else ""} written as free-form (B-spline) surface{"s" if n != 1 else ""} '
                      f'{"were" if n != 1 else "was"} recognised as what {"they are" if n != 1 else "it is"}: {kinds}')
+    if stats.remeshed:
+        n = len(stats.remeshed)
+        lines.append(f'{label}: OpenCascade\'s mesher left {n} face{"s" if n != 1 else ""} without triangles; '
+                     f'meshed again on {"their" if n != 1 else "its"} own: {", ".join(stats.remeshed)}')
+    if stats.open_edges:
+        lines.append(f'{label}: the triangle mesh is open along {stats.open_edges} triangle side{"s" if stats.open_edges != 1 else ""}'
+                     + (f' ({", ".join(stats.untriangulated)} without triangles)' if stats.untriangulated else '')
+                     + ': the collision checks see gaps there, and the volume (so the mass) is approximate')
     return lines
 
 

@@ -67,6 +67,8 @@ class PartStats:
     merged_faces: int = 0      # faces of the file joined into others on the same surface (step_import.merging)
     triangles: int = 0
     untriangulated: list[str] = field(default_factory=list)
+    remeshed: list[str] = field(default_factory=list)  # faces the first meshing left empty, meshed again
+    open_edges: int = 0        # mesh edges of a closed solid that only one triangle has (0: the mesh is closed)
     mesh_seconds: float = 0.0  # BRepMesh's share of writing the part
 
 
@@ -80,6 +82,27 @@ def mesh_parameters(linear: float, angular: float, parallel: bool) -> IMeshTools
     p.InParallel = parallel
     p.MeshAlgo = IMeshTools_MeshAlgoType.IMeshTools_MeshAlgoType_Delabella
     return p
+
+
+def retry_parameters(linear: float, angular: float, parallel: bool) -> list[IMeshTools_Parameters]:
+    """What BRepMesh is asked again for a face it left without triangles, in this order: the face
+    alone with Watson's triangulator (the default one, where Delabella can fail), then without the
+    check of the surface's deflection between the nodes, then twice the angle and four times the
+    linear deflection. Never finer: a finer deflection would cut the face's edges again, which its
+    neighbours' triangles already share, and open the mesh along them."""
+    watson = mesh_parameters(linear, angular, parallel)
+    watson.MeshAlgo = IMeshTools_MeshAlgoType.IMeshTools_MeshAlgoType_Watson
+    unchecked = mesh_parameters(linear, angular, parallel)
+    unchecked.MeshAlgo = IMeshTools_MeshAlgoType.IMeshTools_MeshAlgoType_Watson
+    unchecked.ControlSurfaceDeflection = False
+    coarser = mesh_parameters(4 * linear, 2 * angular, parallel)
+    coarser.MeshAlgo = IMeshTools_MeshAlgoType.IMeshTools_MeshAlgoType_Watson
+    return [watson, unchecked, coarser]
+
+
+def has_triangles(face) -> bool:
+    mesh = BRep_Tool.Triangulation_s(face, TopLoc_Location())
+    return mesh is not None and mesh.NbTriangles() > 0
 
 
 def shape_map(shape: TopoDS_Shape, kind) -> ShapeMap:
@@ -114,6 +137,8 @@ class PartWriter:
         self.linear = linear_deflection
         self.angular = angular_deflection
         self.parallel = parallel
+        self._remeshed: list[int] = []  # indices (in the solid's face map) of the faces meshed again
+        self._edge_uses: dict[tuple[str, str], int] = {}
         self.points: dict[tuple[str, str, str], str] = {}
         self.directions: dict[tuple[str, str, str], str] = {}
         self.numbers: dict[float, str] = {}  # coordinates repeat a lot (a plane's nodes share one)
@@ -160,7 +185,21 @@ class PartWriter:
             last = min(n, first + batch - 1)
             BRepMesh_IncrementalMesh(_compound_of(faces, first, last), parameters)
             on_faces(last)
+        self.mesh_faces_left_empty(faces)
         self.stats.mesh_seconds = time.perf_counter() - started
+
+    def mesh_faces_left_empty(self, faces: ShapeMap) -> None:
+        """Meshes again, one at a time, the faces BRepMesh left without triangles (retry_parameters);
+        what stays empty is written without triangles and named in the warnings."""
+        for i in range(1, faces.Size() + 1):
+            face = TopoDS.Face(faces.FindKey(i))
+            if has_triangles(face):
+                continue
+            for parameters in retry_parameters(self.linear, self.angular, self.parallel):
+                BRepMesh_IncrementalMesh(face, parameters)
+                if has_triangles(face):
+                    self._remeshed.append(i)
+                    break
 
     def write(self, solid: TopoDS_Shape, closed: bool, compound: str,
               on_faces: Callable[[int], None] = lambda done: None) -> None:
@@ -193,9 +232,15 @@ class PartWriter:
                 degenerate.add(i)  # a pole or apex of the surface: no curve in space, no edge in OntoBREP
                 edge_terms[i - 1] = None
 
+        self._edge_uses: dict[tuple[str, str], int] = {}
         for i in range(1, faces.Size() + 1):
             self._face(TopoDS.Face(faces.FindKey(i)), face_terms[i - 1], flipped, wires, wire_terms, edges, edge_terms)
             on_faces(i)
+        self.stats.remeshed = [face_terms[i - 1][1:] for i in self._remeshed]
+        # a closed solid's mesh is closed when each triangle side is a side of exactly one other
+        # triangle (the faces' triangles share the nodes of their edges, points by coordinates)
+        if closed:
+            self.stats.open_edges = sum(1 for uses in self._edge_uses.values() if uses == 1)
         for i in range(1, edges.Size() + 1):
             if i not in degenerate:
                 self._edge(TopoDS.Edge(edges.FindKey(i)), edge_terms[i - 1], vertices, vertex_terms)
@@ -229,6 +274,10 @@ class PartWriter:
             pairs.append(("cad:outerWire", wire_terms[wires.FindIndex(outer) - 1]))
         pairs.append(("cad:representedBy", surface))
         triangles = self._triangles(face, flipped)
+        uses = self._edge_uses
+        for a, b, c in triangles:
+            for side in ((a, b) if a < b else (b, a), (b, c) if b < c else (c, b), (c, a) if c < a else (a, c)):
+                uses[side] = uses.get(side, 0) + 1
         triangulation = None
         if triangles:
             triangulation = self.out.local(self.counters.next("Triangulation"))

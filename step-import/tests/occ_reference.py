@@ -52,3 +52,10 @@ def state(solid, point) -> str:
     classifier = BRepClass3d_SolidClassifier(solid, gp_Pnt(*point), 1e-7)
     s = classifier.State()
     return {TopAbs_State.TopAbs_IN: "in", TopAbs_State.TopAbs_OUT: "out", TopAbs_State.TopAbs_ON: "on"}.get(s, "unknown")
+
+
+def volume(shape) -> float:
+    """BRepGProp's volume of the solid (from the B-rep, not from any mesh)."""
+    props = GProp_GProps()
+    BRepGProp.VolumeProperties_s(shape, props)
+    return props.Mass()
