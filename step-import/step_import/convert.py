@@ -326,6 +326,11 @@ def convert(data: bytes, name: str | None = None, options: Options | None = None
 # OntoBREP's analytic surface classes in words (singular, plural)
 WORDS = {"Plane": ("plane", "planes"), "CylindricalSurface": ("cylinder", "cylinders"), "ConicalSurface": ("cone", "cones"),
          "SphericalSurface": ("sphere", "spheres"), "ToroidalSurface": ("torus", "tori")}
+# the free-form surface kinds a file writes (step_import.surfaces.FREEFORM_KINDS) in words
+FREEFORM_WORDS = {"BSplineSurface": ("B-spline", "B-splines"), "BezierSurface": ("Bézier surface", "Bézier surfaces"),
+                  "SurfaceOfRevolution": ("surface of revolution", "surfaces of revolution"),
+                  "SurfaceOfExtrusion": ("surface of extrusion", "surfaces of extrusion"),
+                  "OffsetSurface": ("offset surface", "offset surfaces")}
 
 
 def _report(label: str, stats: PartStats) -> list[str]:
@@ -339,7 +344,9 @@ def _report(label: str, stats: PartStats) -> list[str]:
     if stats.recognised:
         n = stats.recognised
         kinds = ", ".join(f"{k} {WORDS[kind][k != 1]}" for kind, k in sorted(stats.recognised_as.items(), key=lambda e: (-e[1], e[0])))
-        lines.append(f'{label}: {n} face{"s" if n != 1 else ""} written as free-form (B-spline) surface{"s" if n != 1 else ""} '
+        written = ", ".join(f"{k} {FREEFORM_WORDS.get(kind, ('other surface', 'other surfaces'))[k != 1]}"
+                            for kind, k in sorted(stats.recognised_from.items(), key=lambda e: (-e[1], e[0])))
+        lines.append(f'{label}: {n} face{"s" if n != 1 else ""} written as free-form surface{"s" if n != 1 else ""} ({written}) '
                      f'{"were" if n != 1 else "was"} recognised as what {"they are" if n != 1 else "it is"}: {kinds}')
     if stats.remeshed:
         n = len(stats.remeshed)

@@ -64,6 +64,7 @@ class PartStats:
     by_surface: dict[str, int] = field(default_factory=dict)
     recognised: int = 0        # free-form faces written as analytic surfaces
     recognised_as: dict[str, int] = field(default_factory=dict)  # of them, how many per analytic kind written
+    recognised_from: dict[str, int] = field(default_factory=dict)  # … and per kind the file wrote (BSplineSurface, …)
     merged_faces: int = 0      # faces of the file joined into others on the same surface (step_import.merging)
     triangles: int = 0
     untriangulated: list[str] = field(default_factory=list)
@@ -262,6 +263,7 @@ class PartWriter:
         if info.recognised_from:
             self.stats.recognised += 1
             self.stats.recognised_as[info.kind] = self.stats.recognised_as.get(info.kind, 0) + 1
+            self.stats.recognised_from[info.recognised_from] = self.stats.recognised_from.get(info.recognised_from, 0) + 1
         surface = self.out.local(self.counters.next(info.kind))
 
         outer = BRepTools.OuterWire_s(face)
@@ -276,8 +278,10 @@ class PartWriter:
         triangles = self._triangles(face, flipped)
         uses = self._edge_uses
         for a, b, c in triangles:
-            for side in ((a, b) if a < b else (b, a), (b, c) if b < c else (c, b), (c, a) if c < a else (a, c)):
-                uses[side] = uses.get(side, 0) + 1
+            for p, q in ((a, b), (b, c), (c, a)):
+                if p != q:  # a side of no length (two nodes of a pole at one point) joins nothing
+                    side = (p, q) if p < q else (q, p)
+                    uses[side] = uses.get(side, 0) + 1
         triangulation = None
         if triangles:
             triangulation = self.out.local(self.counters.next("Triangulation"))

@@ -220,6 +220,93 @@ def bspline_block() -> bytes:
     return write_step([("Block with hole and pocket", bspline_block_shape())])
 
 
+def _spline_through(points: list[tuple[float, float, float]]):
+    """A B-spline curve through the points (degree 3 to 8, within 1e-7 mm of them)."""
+    from OCP.GeomAbs import GeomAbs_Shape
+    from OCP.GeomAPI import GeomAPI_PointsToBSpline
+    from OCP.collections import Array1_gp_Pnt
+    array = Array1_gp_Pnt(1, len(points))
+    for i, p in enumerate(points):
+        array.SetValue(i + 1, gp_Pnt(*p))
+    return GeomAPI_PointsToBSpline(array, 3, 8, GeomAbs_Shape.GeomAbs_C2, 1e-7).Curve()
+
+
+def extruded_spline_shape():
+    """A sketch extruded, as CAD systems make parts: a D-shaped profile in the plane z = 0, its
+    round side a B-spline curve through 41 points of the half circle r = 20 about the z axis
+    (x ≥ 0), its straight side the line x = 0, extruded 50 mm along z. The round side becomes a
+    surface of linear extrusion of the B-spline (a half cylinder r 20), the straight side and the
+    ends planes. By hand: the flat side 40 × 50, the ends π·20²/2."""
+    arc = _spline_through([(20 * math.cos(t), 20 * math.sin(t), 0)
+                           for t in (-math.pi / 2 + math.pi * k / 40 for k in range(41))])
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeWire
+    wire = BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(arc).Edge(),
+                                   BRepBuilderAPI_MakeEdge(gp_Pnt(0, 20, 0), gp_Pnt(0, -20, 0)).Edge()).Wire()
+    return BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(wire, True).Face(), gp_Vec(0, 0, 50)).Shape()
+
+
+def extruded_spline() -> bytes:
+    return write_step([("Extruded spline profile", extruded_spline_shape())])
+
+
+def revolved_spline_shape():
+    """A turned part as CAD systems make it: the profile x ∈ [0,20], z ∈ [0,50] in the xz plane
+    revolved a full turn about the z axis, its outer side (x = 20) and its top (z = 50) straight
+    B-spline curves (degree 3, through 11 points each), its bottom a line. Revolved, the outer side
+    and the top become surfaces of revolution of B-splines (a cylinder r 20 and a disc), the
+    bottom a plane: the Ø40 × 50 cylinder of bspline_cylinder."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeWire
+    from OCP.BRepPrimAPI import BRepPrimAPI_MakeRevol
+    outer = _spline_through([(20, 0, 50 * k / 10) for k in range(11)])
+    top = _spline_through([(20 - 20 * k / 10, 0, 50) for k in range(11)])
+    wire = BRepBuilderAPI_MakeWire()
+    for edge in (BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(20, 0, 0)).Edge(), BRepBuilderAPI_MakeEdge(outer).Edge(),
+                 BRepBuilderAPI_MakeEdge(top).Edge(), BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 50), gp_Pnt(0, 0, 0)).Edge()):
+        wire.Add(edge)
+    face = BRepBuilderAPI_MakeFace(wire.Wire(), True).Face()
+    return BRepPrimAPI_MakeRevol(face, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 2 * math.pi).Shape()
+
+
+def revolved_spline() -> bytes:
+    return write_step([("Revolved spline profile", revolved_spline_shape())])
+
+
+def trimmed_sheet_shape(trimmed: bool = True):
+    """A B-spline sheet (cubic, 10 × 10 poles over [0,30]² in z = 0) whose corner pole at (30,30) is
+    raised 2 mm: the sheet is the plane z = 0 except in its last knot span in both directions
+    (x and y above about 25.7), where it bulges up. Trimmed to the triangle x + y ≤ 30, the face lies
+    in the plane z = 0 (the bulge is outside it), but OpenCascade's recognition, which checks the
+    whole sheet or its parameter box, sees the bulge and finds no plane. A surface model: one face.
+    Untrimmed (``trimmed`` False), the whole sheet with its bulge: no plane."""
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Common
+    from OCP.Geom import Geom_BSplineSurface
+    from OCP.collections import Array1_double, Array1_int, Array2_gp_Pnt
+    n, degree = 10, 3
+    poles = Array2_gp_Pnt(1, n, 1, n)
+    for i in range(n):
+        for j in range(n):
+            poles.SetValue(i + 1, j + 1, gp_Pnt(30 * i / (n - 1), 30 * j / (n - 1), 2 if i == j == n - 1 else 0))
+    spans = n - degree  # clamped, uniform: knots 0 … spans, the ends of multiplicity degree + 1
+    knots, mults = Array1_double(1, spans + 1), Array1_int(1, spans + 1)
+    for k in range(spans + 1):
+        knots.SetValue(k + 1, k / spans)
+        mults.SetValue(k + 1, degree + 1 if k in (0, spans) else 1)
+    sheet = BRepBuilderAPI_MakeFace(Geom_BSplineSurface(poles, knots, knots, mults, mults, degree, degree), 1e-7).Face()
+    if not trimmed:
+        return sheet
+    triangle = BRepBuilderAPI_MakePolygon(gp_Pnt(0, 0, -5), gp_Pnt(30, 0, -5), gp_Pnt(0, 30, -5), True).Wire()
+    prism = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(triangle, True).Face(), gp_Vec(0, 0, 10)).Shape()
+    return BRepAlgoAPI_Common(sheet, prism).Shape()
+
+
+def trimmed_sheet() -> bytes:
+    return write_step([("Trimmed sheet", trimmed_sheet_shape())])
+
+
+def bulged_sheet() -> bytes:
+    return write_step([("Bulged sheet", trimmed_sheet_shape(trimmed=False))])
+
+
 def plate_shape():
     """Plate [0,100]×[0,60]×[0,8] with 5 through holes along z: (20,15) r 4, (50,15) r 5,
     (80,15) r 6, (30,42) r 7, (70,42) r 8. Top and bottom faces: 1 outer and 5 inner wires."""
@@ -373,6 +460,9 @@ TEST_PARTS = {
     "wire-only.step": wire_only,
     "repeated-names.step": repeated_names,
     "sliver-surface-model.step": sliver_surface_model,
+    "extruded-spline.step": extruded_spline,
+    "revolved-spline.step": revolved_spline,
+    "trimmed-sheet.step": trimmed_sheet,
 }
 
 

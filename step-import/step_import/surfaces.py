@@ -22,9 +22,14 @@ from OCP.BRepAdaptor import BRepAdaptor_Surface
 from OCP.GeomAbs import GeomAbs_SurfaceType
 from OCP.GeomAdaptor import GeomAdaptor_Surface
 from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
+from OCP.IntTools import IntTools_FClass2d
+from OCP.Geom import Geom_Plane
 from OCP.GeomConvert import GeomConvert_SurfToAnaSurf
-from OCP.gp import gp_Ax3, gp_Pnt, gp_Vec
-from OCP.TopAbs import TopAbs_Orientation
+from OCP.GProp import GProp_PEquation
+from OCP.collections import Array1_gp_Pnt
+from OCP.gp import gp_Ax3, gp_Pnt, gp_Pnt2d, gp_Vec
+from OCP.TopAbs import TopAbs_Orientation, TopAbs_State
+from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS_Face
 
 RECOGNITION_TOLERANCE = 1e-4  # mm: a B-spline within this of a plane or cylinder is one
@@ -138,6 +143,7 @@ def _recognised(face: TopoDS_Face, adaptor):
     su0, su1, sv0, sv1 = surface.Bounds()
     u0, u1 = max(adaptor.FirstUParameter(), su0), min(adaptor.LastUParameter(), su1)
     v0, v1 = max(adaptor.FirstVParameter(), sv0), min(adaptor.LastVParameter(), sv1)
+    points = None
     for bounded in (True, False):
         try:
             converter = GeomConvert_SurfToAnaSurf(surface)
@@ -145,21 +151,60 @@ def _recognised(face: TopoDS_Face, adaptor):
                         else converter.ConvertToAnalytical(RECOGNITION_TOLERANCE))
         except Exception:  # noqa: BLE001 - OpenCascade's Standard_Failure: not recognisable this way
             analytic = None
-        if analytic is not None and (bounded or _within(surface, analytic, u0, u1, v0, v1)):
+        if analytic is not None and bounded:
             return analytic
-    return None
+        if analytic is not None:
+            points = points or _face_points(face, surface, u0, u1, v0, v1)
+            if _within(points, analytic):
+                return analytic
+    # OpenCascade found nothing on the surface or its parameter box, which may reach beyond the face
+    # (a sheet trimmed to where it is flat): a plane through the face's own points, if they lie in one
+    points = points or _face_points(face, surface, u0, u1, v0, v1)
+    return _plane_through(points)
 
 
-def _within(surface, analytic, u0: float, u1: float, v0: float, v1: float, steps: int = 6) -> bool:
-    """Whether a grid of points of the surface over [u0,u1] × [v0,v1] lies on the analytic surface
-    within RECOGNITION_TOLERANCE."""
+def _face_points(face: TopoDS_Face, surface, u0: float, u1: float, v0: float, v1: float, steps: int = 12) -> list:
+    """Points of the trimmed face, in the frame of ``surface`` (the face's location applied): the
+    nodes of its triangulation (the mesh is made before the faces are written; at most about 200),
+    and the points of a grid over its parameter range that lie inside its boundary (between the
+    nodes too, where the mesher's deflection would let a bulge pass)."""
+    points = []
+    location = TopLoc_Location()
+    mesh = BRep_Tool.Triangulation_s(face, location)
+    if mesh is not None and mesh.NbNodes() > 0:
+        trsf = location.Transformation()
+        for i in range(1, mesh.NbNodes() + 1, max(1, mesh.NbNodes() // 200)):
+            points.append(mesh.Node(i).Transformed(trsf))
+    inside = IntTools_FClass2d(face, 1e-9)
     for i in range(steps + 1):
         for j in range(steps + 1):
-            p = surface.Value(u0 + (u1 - u0) * i / steps, v0 + (v1 - v0) * j / steps)
-            projection = GeomAPI_ProjectPointOnSurf(p, analytic)
-            if projection.NbPoints() == 0 or projection.LowerDistance() > RECOGNITION_TOLERANCE:
-                return False
-    return True
+            u, v = u0 + (u1 - u0) * i / steps, v0 + (v1 - v0) * j / steps
+            if inside.Perform(gp_Pnt2d(u, v)) in (TopAbs_State.TopAbs_IN, TopAbs_State.TopAbs_ON):
+                points.append(surface.Value(u, v))
+    return points
+
+
+def _within(points: list, analytic) -> bool:
+    """Whether the points lie on the analytic surface within RECOGNITION_TOLERANCE."""
+    for p in points:
+        projection = GeomAPI_ProjectPointOnSurf(p, analytic)
+        if projection.NbPoints() == 0 or projection.LowerDistance() > RECOGNITION_TOLERANCE:
+            return False
+    return bool(points)
+
+
+def _plane_through(points: list):
+    """The plane the points lie in within RECOGNITION_TOLERANCE (OpenCascade's GProp_PEquation), or None."""
+    if len(points) < 3:
+        return None
+    array = Array1_gp_Pnt(1, len(points))
+    for i, p in enumerate(points):
+        array.SetValue(i + 1, p)
+    equation = GProp_PEquation(array, RECOGNITION_TOLERANCE)
+    if not equation.IsPlanar():
+        return None
+    plane = Geom_Plane(equation.Plane())
+    return plane if _within(points, plane) else None
 
 
 def convention_normal(info: SurfaceInfo, point: Vec) -> Vec | None:

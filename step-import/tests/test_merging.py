@@ -8,6 +8,7 @@ import pytest
 import occ_reference
 from ontobrep_graph import CAD
 from test_mapping import kinds, only_part
+from step_import import samples
 
 PI = math.pi
 
@@ -37,7 +38,7 @@ def test_a_cylinder_written_in_halves_is_one_cylindrical_face(converted):
 def test_the_report_says_which_free_form_faces_were_recognised(converted):
     # the B-spline cylinder: its lateral face and both discs written as B-splines (samples.py)
     c = converted("bspline_cylinder")
-    assert c.result.report == ["B-spline cylinder: 3 faces written as free-form (B-spline) surfaces were recognised "
+    assert c.result.report == ["B-spline cylinder: 3 faces written as free-form surfaces (3 B-splines) were recognised "
                                "as what they are: 2 planes, 1 cylinder"]
 
 
@@ -50,7 +51,7 @@ def test_a_block_written_in_b_splines_is_the_analytic_block(converted):
     [bore] = [f for f in g.faces(only_part(splines)) if g.kind(f) == "CylindricalSurface"]
     assert g.number(g.surface(bore), CAD.radius) == pytest.approx(10, abs=1e-4)
     assert g.forward(bore) is False
-    assert splines.result.report == ["Block with hole and pocket: 12 faces written as free-form (B-spline) surfaces were "
+    assert splines.result.report == ["Block with hole and pocket: 12 faces written as free-form surfaces (12 B-splines) were "
                                      "recognised as what they are: 11 planes, 1 cylinder"]
 
 
@@ -78,3 +79,55 @@ def test_coplanar_faces_join_and_faces_across_a_real_edge_stay_apart(converted):
     # bottom 40×20, front and back L-shaped 20×10 + 20×20, the two tops 20×20, the ends 20×10 and 20×20, the riser 20×10
     assert areas == sorted([800.0, 600.0, 600.0, 400.0, 400.0, 200.0, 400.0, 200.0])
     assert c.result.parts[0].stats.merged_faces == 3
+
+
+def test_sketches_extruded_and_revolved_along_b_splines_are_planes_and_cylinders(converted):
+    """CAD systems write an extruded or turned sketch with a B-spline edge as a surface of extrusion or
+    of revolution (OpenCascade's own reading of the files says so); imported, they are what they are:
+    the extruded D profile's round side a cylinder r 20, the turned profile the Ø40 × 50 cylinder of
+    the B-spline cylinder above (a cylinder r 20 about z and two planes 50 apart)."""
+    from OCP.BRepAdaptor import BRepAdaptor_Surface
+    from OCP.GeomAbs import GeomAbs_SurfaceType as T
+    written = {m: sorted(str(BRepAdaptor_Surface(f).GetType()) for f in occ_reference.faces(occ_reference.read_shape(getattr(samples, m)())))
+               for m in ("extruded_spline", "revolved_spline")}
+    assert written["extruded_spline"] == sorted([str(T.GeomAbs_SurfaceOfExtrusion)] + [str(T.GeomAbs_Plane)] * 3)
+    assert written["revolved_spline"] == sorted([str(T.GeomAbs_SurfaceOfRevolution)] * 2 + [str(T.GeomAbs_Plane)])
+    extruded, turned = converted("extruded_spline"), converted("revolved_spline")
+    assert kinds(extruded, only_part(extruded)) == {"Plane": 3, "CylindricalSurface": 1}
+    assert kinds(turned, only_part(turned)) == {"Plane": 2, "CylindricalSurface": 1}
+    for c in (extruded, turned):
+        g = c.graph
+        [side] = [f for f in g.faces(only_part(c)) if g.kind(f) == "CylindricalSurface"]
+        assert g.number(g.surface(side), CAD.radius) == pytest.approx(20, abs=1e-4)
+        axis = g.vec(g.one(g.surface(side), CAD.directionZ))
+        assert abs(axis[2]) == pytest.approx(1, abs=1e-9)
+    assert "Extruded spline profile: 1 face written as free-form surface (1 surface of extrusion) was recognised as what it is: " \
+           "1 cylinder" in extruded.result.report
+    assert turned.result.report == ["Revolved spline profile: 2 faces written as free-form surfaces (2 surfaces of revolution) "
+                                    "were recognised as what they are: 1 cylinder, 1 plane"]
+    discs = sorted(round(g.vec(g.one(g.surface(f), CAD.position))[2], 6) for g in [turned.graph]
+                   for f in g.faces(only_part(turned)) if g.kind(f) == "Plane")
+    assert discs == [0, 50]
+
+
+def test_a_sheet_trimmed_to_where_it_is_flat_is_a_plane_and_the_whole_sheet_is_not(converted):
+    """samples.trimmed_sheet: a B-spline sheet that bulges 2 mm only in its corner x, y > 25.7, trimmed
+    to the triangle x + y ≤ 30. OpenCascade's recognition checks the sheet or its parameter box and
+    finds nothing; the face's own points (its mesh's nodes and the grid points inside its boundary)
+    lie in z = 0: a plane, normal ±z, area 30 · 30 / 2 by hand (OpenCascade's BRepGProp says the same).
+    The whole sheet, bulge and all, stays free-form."""
+    c = converted("trimmed_sheet")
+    g = c.graph
+    [face] = g.faces(only_part(c))
+    assert g.kind(face) == "Plane"
+    normal = g.vec(g.one(g.surface(face), CAD.directionNormal))
+    assert abs(normal[2]) == pytest.approx(1, abs=1e-9)
+    assert g.vec(g.one(g.surface(face), CAD.position))[2] == pytest.approx(0, abs=1e-4)
+    [written] = occ_reference.faces(occ_reference.read_shape(c.step))
+    assert occ_reference.face_area(written) == pytest.approx(450, rel=1e-6)
+    assert g.area(face) == pytest.approx(450, rel=1e-6)
+    assert c.result.report == ["Trimmed sheet: 1 face written as free-form surface (1 B-spline) was recognised as what it "
+                               "is: 1 plane"]
+    whole = converted("bulged_sheet")
+    [sheet] = whole.graph.faces(only_part(whole))
+    assert whole.graph.kind(sheet) == "FreeformSurface" and whole.result.report == []

@@ -341,6 +341,28 @@ class StepImportEndpointTest {
         assertTrue(r.body().contains("rdfs:label \"nema17 rod\""), "labelled after the file");
     }
 
+    /**
+     * An extruded sketch with a B-spline edge: OpenCascade's mesher leaves its round side (a surface of
+     * extrusion) without triangles, the import meshes it again on its own, the round side is a cylinder
+     * r 20 (recognised), and the answer's report says both. The half disc extruded 50 mm: its round side
+     * π·20·50 by hand, so the whole cylinder's pads and notch find a face with triangles.
+     */
+    @Test
+    void aFaceTheMesherLeftEmptyArrivesMeshedAndTheReportSaysSo() throws Exception {
+        HttpResponse<String> r = importStep("extruded-spline.step", "");
+        assertEquals(200, r.statusCode(), r.body());
+        String report = r.headers().firstValue("X-Import-Report").orElseThrow();
+        assertTrue(report.contains("1 face written as free-form surface (1 surface of extrusion) was recognised as what it is: 1 cylinder"), report);
+        assertTrue(report.contains("OpenCascade's mesher left 1 face without triangles; meshed again on its own: Face"), report);
+        assertEquals("[]", r.headers().firstValue("X-Import-Warnings").orElse("[]"));
+        String part = importAndUpload("extruded-spline.step", "").get("Extruded spline profile");
+        annotate(part);
+        // by hand: the ends 50 apart (half discs, π·20²/2 each, overlapping wholly), the flat side
+        // 40 × 50, the round side r 20; the flat side has no parallel partner
+        assertConditions(List.of(c("TwoParallelPlanarFacesOutwards", 50, 200 * PI), c("CylindricalFaceOutwards", 20),
+                c("PlanarFaceOutwards", 2000), c("PlanarFaceOutwards", 200 * PI), c("PlanarFaceOutwards", 200 * PI)), conditions(part));
+    }
+
     @Test
     void assemblyOfTwoSolidsOneOfThemTwice() throws Exception {
         Map<String, String> objects = importAndUpload("assembly.step", "");
