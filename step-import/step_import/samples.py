@@ -307,6 +307,43 @@ def bulged_sheet() -> bytes:
     return write_step([("Bulged sheet", trimmed_sheet_shape(trimmed=False))])
 
 
+def trimmed_shell_shape(trimmed: bool = True):
+    """A quarter of a cylinder r 20 about the z axis (angle 0–90°, z ∈ [0,50]) as an exact rational
+    B-spline (GeomConvert) with knots inserted every 10° and every 5 mm, and its corner pole (90°,
+    z = 50) pushed 2 mm outwards: the sheet is the cylinder except near that corner (angle above about
+    80°, z above 45). Trimmed to the half-space y + z ≤ 60 (the corner has y + z = 70), the face lies on
+    the cylinder, but its parameter box still holds the bulge: OpenCascade finds no cylinder on the
+    box or on the whole sheet. A surface model: one face. Untrimmed, the whole sheet: no cylinder."""
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Common
+    from OCP.Geom import Geom_CylindricalSurface, Geom_RectangularTrimmedSurface
+    from OCP.GeomConvert import GeomConvert
+    cylinder = Geom_CylindricalSurface(gp_Ax3(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1), gp_Dir(1, 0, 0)), 20)
+    sheet = GeomConvert.SurfaceToBSplineSurface_s(Geom_RectangularTrimmedSurface(cylinder, 0.0, math.pi / 2, 0.0, 50.0, True, True))
+    u0, u1, v0, v1 = sheet.Bounds()
+    for k in range(1, 9):
+        sheet.InsertUKnot(u0 + (u1 - u0) * k / 9, 1, 1e-9)
+    for k in range(1, 10):
+        sheet.InsertVKnot(v0 + (v1 - v0) * k / 10, 1, 1e-9)
+    nu, nv = sheet.NbUPoles(), sheet.NbVPoles()
+    corner = sheet.Pole(nu, nv)
+    sheet.SetPole(nu, nv, gp_Pnt(corner.X(), corner.Y() + 2, corner.Z()))
+    face = BRepBuilderAPI_MakeFace(sheet, 1e-7).Face()
+    if not trimmed:
+        return face
+    # the half-space y + z ≤ 60 near the sheet: a prism along x over the triangle whose long side runs on y + z = 60
+    triangle = BRepBuilderAPI_MakePolygon(gp_Pnt(-100, -100, -100), gp_Pnt(-100, 160, -100), gp_Pnt(-100, -100, 160), True).Wire()
+    tool = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(triangle, True).Face(), gp_Vec(200, 0, 0)).Shape()
+    return BRepAlgoAPI_Common(face, tool).Shape()
+
+
+def trimmed_shell() -> bytes:
+    return write_step([("Trimmed shell", trimmed_shell_shape())])
+
+
+def bulged_shell() -> bytes:
+    return write_step([("Bulged shell", trimmed_shell_shape(trimmed=False))])
+
+
 def plate_shape():
     """Plate [0,100]×[0,60]×[0,8] with 5 through holes along z: (20,15) r 4, (50,15) r 5,
     (80,15) r 6, (30,42) r 7, (70,42) r 8. Top and bottom faces: 1 outer and 5 inner wires."""

@@ -23,11 +23,12 @@ from OCP.GeomAbs import GeomAbs_SurfaceType
 from OCP.GeomAdaptor import GeomAdaptor_Surface
 from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
 from OCP.IntTools import IntTools_FClass2d
-from OCP.Geom import Geom_Plane
+from OCP.Geom import Geom_CylindricalSurface, Geom_Plane
+from OCP.GeomLProp import GeomLProp_SLProps
 from OCP.GeomConvert import GeomConvert_SurfToAnaSurf
 from OCP.GProp import GProp_PEquation
 from OCP.collections import Array1_gp_Pnt
-from OCP.gp import gp_Ax3, gp_Pnt, gp_Pnt2d, gp_Vec
+from OCP.gp import gp_Ax3, gp_Dir, gp_Pnt, gp_Pnt2d, gp_Vec
 from OCP.TopAbs import TopAbs_Orientation, TopAbs_State
 from OCP.TopLoc import TopLoc_Location
 from OCP.TopoDS import TopoDS_Face
@@ -158,9 +159,10 @@ def _recognised(face: TopoDS_Face, adaptor):
             if _within(points, analytic):
                 return analytic
     # OpenCascade found nothing on the surface or its parameter box, which may reach beyond the face
-    # (a sheet trimmed to where it is flat): a plane through the face's own points, if they lie in one
+    # (a sheet trimmed to where it is flat or round): a plane or a cylinder through the face's own
+    # points, if they lie on one
     points = points or _face_points(face, surface, u0, u1, v0, v1)
-    return _plane_through(points)
+    return _plane_through(points) or _cylinder_through(face, surface, u0, u1, v0, v1, points)
 
 
 def _face_points(face: TopoDS_Face, surface, u0: float, u1: float, v0: float, v1: float, steps: int = 12) -> list:
@@ -191,6 +193,48 @@ def _within(points: list, analytic) -> bool:
         if projection.NbPoints() == 0 or projection.LowerDistance() > RECOGNITION_TOLERANCE:
             return False
     return bool(points)
+
+
+def _cylinder_through(face: TopoDS_Face, surface, u0: float, u1: float, v0: float, v1: float, points: list,
+                      steps: int = 12):
+    """The cylinder the points lie on within RECOGNITION_TOLERANCE, or None. A cylinder's normals all
+    cross its axis at right angles: the axis is the cross product of two of the surface's normals at
+    the face's inner grid points (the first and the one farthest from it in direction), checked against
+    all; the circle is the one through three far-apart points seen along the axis."""
+    inside = IntTools_FClass2d(face, 1e-9)
+    normals = []
+    for i in range(steps + 1):
+        for j in range(steps + 1):
+            u, v = u0 + (u1 - u0) * i / steps, v0 + (v1 - v0) * j / steps
+            if inside.Perform(gp_Pnt2d(u, v)) in (TopAbs_State.TopAbs_IN, TopAbs_State.TopAbs_ON):
+                props = GeomLProp_SLProps(surface, u, v, 1, 1e-9)
+                if props.IsNormalDefined():
+                    normals.append(gp_Vec(props.Normal()))
+    if len(normals) < 2 or len(points) < 3:
+        return None
+    first = normals[0]
+    other = max(normals, key=lambda n: first.Crossed(n).Magnitude())
+    if first.Crossed(other).Magnitude() < 1e-3:
+        return None  # the normals are (nearly) parallel: a plane, or too little of a turn to tell
+    axis = first.Crossed(other).Normalized()
+    if any(abs(n.Dot(axis)) > 1e-6 for n in normals):
+        return None
+    axis = gp_Dir(axis)
+    frame = gp_Ax3(gp_Pnt(0, 0, 0), axis)
+    x, y = frame.XDirection(), frame.YDirection()
+    flat = [(gp_Vec(p.XYZ()).Dot(gp_Vec(x)), gp_Vec(p.XYZ()).Dot(gp_Vec(y))) for p in points]
+    a = flat[0]
+    b = max(flat, key=lambda q: (q[0] - a[0]) ** 2 + (q[1] - a[1]) ** 2)
+    c = max(flat, key=lambda q: abs((b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0])))
+    d = 2 * (a[0] * (b[1] - c[1]) + b[0] * (c[1] - a[1]) + c[0] * (a[1] - b[1]))
+    if abs(d) < 1e-12:
+        return None
+    sa, sb, sc = a[0] ** 2 + a[1] ** 2, b[0] ** 2 + b[1] ** 2, c[0] ** 2 + c[1] ** 2
+    cx = (sa * (b[1] - c[1]) + sb * (c[1] - a[1]) + sc * (a[1] - b[1])) / d
+    cy = (sa * (c[0] - b[0]) + sb * (a[0] - c[0]) + sc * (b[0] - a[0])) / d
+    centre = gp_Pnt(*(cx * x.Coord(k) + cy * y.Coord(k) for k in (1, 2, 3)))
+    cylinder = Geom_CylindricalSurface(gp_Ax3(centre, axis), math.hypot(a[0] - cx, a[1] - cy))
+    return cylinder if _within(points, cylinder) else None
 
 
 def _plane_through(points: list):

@@ -131,3 +131,27 @@ def test_a_sheet_trimmed_to_where_it_is_flat_is_a_plane_and_the_whole_sheet_is_n
     whole = converted("bulged_sheet")
     [sheet] = whole.graph.faces(only_part(whole))
     assert whole.graph.kind(sheet) == "FreeformSurface" and whole.result.report == []
+
+
+def test_a_shell_trimmed_to_where_it_is_round_is_a_cylinder_and_the_whole_shell_is_not(converted):
+    """samples.trimmed_shell: a quarter cylinder r 20 about z (0–90°, z ∈ [0,50]) as a B-spline whose
+    corner near (0, 20, 50) bulges 2 mm, trimmed to y + z ≤ 60. OpenCascade finds no cylinder on the
+    sheet or its parameter box; the face's own points lie on the cylinder r 20 about the z axis. Its
+    area by hand: r ∫ min(50, 60 − r sin θ) dθ over [0, π/2] = 20 (25π − 20 cos 30° + 10 (π/2 − π/6)),
+    which OpenCascade's BRepGProp gives too. The whole shell, bulge and all, stays free-form."""
+    c = converted("trimmed_shell")
+    g = c.graph
+    [face] = g.faces(only_part(c))
+    assert g.kind(face) == "CylindricalSurface"
+    surface = g.surface(face)
+    assert g.number(surface, CAD.radius) == pytest.approx(20, abs=1e-4)
+    axis, position = g.vec(g.one(surface, CAD.directionZ)), g.vec(g.one(surface, CAD.position))
+    assert abs(axis[2]) == pytest.approx(1, abs=1e-9)
+    assert math.hypot(position[0], position[1]) == pytest.approx(0, abs=1e-4)
+    by_hand = 20 * (25 * PI - 20 * math.cos(PI / 6) + 10 * (PI / 2 - PI / 6))
+    [written] = occ_reference.faces(occ_reference.read_shape(c.step))
+    assert occ_reference.face_area(written) == pytest.approx(by_hand, rel=1e-6)
+    assert g.area(face) == pytest.approx(by_hand, rel=1e-3)
+    whole = converted("bulged_shell")
+    [shell] = whole.graph.faces(only_part(whole))
+    assert whole.graph.kind(shell) == "FreeformSurface" and whole.result.report == []
