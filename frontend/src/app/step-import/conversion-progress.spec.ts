@@ -15,6 +15,8 @@ describe('the STEP conversion\'s progress in words', () => {
   it('names the stages without counts, and says nothing for what the upload line says already', () => {
     expect(describeConversion({ stage: 'reading' })).toEqual({ detail: 'reading the STEP file' });
     expect(describeConversion({ stage: 'queued', queued: true })).toEqual({ detail: 'waiting for the converter, which converts one file at a time' });
+    // the GUI's own state while a refused file waits to be sent again
+    expect(describeConversion({ stage: 'busy', seconds: 12 })).toEqual({ detail: 'the converter has other operators\' files waiting: sent again in 12 s' });
     expect(describeConversion({ stage: 'starting' })).toEqual({ detail: 'starting the converter' });
     expect(describeConversion({ stage: 'meshing' })).toEqual({ detail: 'meshing faces' });
     for (const stage of ['waiting', 'failed', 'a stage of a later server']) expect(describeConversion({ stage }), stage).toBeUndefined();

@@ -64,6 +64,10 @@ export function describeConversion(s: ConversionState): ConversionText | undefin
       fraction,
     };
   }
+  // the GUI's own state while it waits to send the file again (the import's queue was full)
+  if (s.stage === 'busy' && s.seconds !== undefined) {
+    return { detail: `the converter has other operators' files waiting: sent again in ${numbers.format(s.seconds)} s` };
+  }
   const words = counting ?? STAGE_WORDS[s.stage];
   return words ? { detail: words } : undefined;
 }

@@ -60,6 +60,16 @@ describe('errors of the STEP import in words', () => {
       .toBe('The STEP converter failed on this file (500): the STEP converter stopped unexpectedly (exit code 137, killed)');
   });
 
+  it('a full queue is a busy converter that says when to send the file again (Retry-After)', () => {
+    const said = 'the server is busy with other STEP files (all 1 running and 4 waiting; STEP_QUEUE set how many): nothing was changed, try again in 3 s';
+    const busy = stepImportError(503, said + '\n', url, '3');
+    expect(busy.retryAfter).toBe(3);
+    expect(busy.readable).toBe(`The STEP converter is busy with other operators' files (503): ${said}`);
+    expect(busy.settingsHint).toBe(false);
+    // without Retry-After a 503 is no queue: nothing to wait for
+    expect(stepImportError(503, 'the STEP import is not installed', url).retryAfter).toBeUndefined();
+  });
+
   it('points to Settings where the URL may be wrong: unreachable, not there, switched off', () => {
     const unreachable = stepImportError(0, '', url);
     expect(unreachable.readable).toBe(`The STEP import at ${url} is unreachable`);

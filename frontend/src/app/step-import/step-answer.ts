@@ -56,15 +56,17 @@ export function readImportHeaders(header: (name: string) => string | null): Step
 
 /** A failed conversion; `settingsHint` when the import's URL may be what is wrong. */
 export class StepImportError extends KbError {
-  constructor(message: string, status: number, readonly settingsHint: boolean) {
-    super(message, status);
+  constructor(message: string, status: number, readonly settingsHint: boolean, retryAfter?: number) {
+    super(message, status, undefined, undefined, retryAfter);
     this.name = 'StepImportError';
   }
 }
 
 /** The endpoint's error answer (JSON `{"error": …}` or text) in words, by status. Nothing was stored in any case. */
-export function stepImportError(status: number, body: string, url: string): StepImportError {
+export function stepImportError(status: number, body: string, url: string, retryAfterHeader?: string | null): StepImportError {
   let said = body.trim();
+  // a full queue says when to send the file again (Retry-After, also in the JSON): KbError reads both
+  const retryAfter = KbError.fromResponse(status, body, 'STEP import', retryAfterHeader).retryAfter;
   try {
     const json = JSON.parse(body);
     if (json && typeof json === 'object' && (json.error ?? json.message)) said = String(json.error ?? json.message);
@@ -74,7 +76,7 @@ export function stepImportError(status: number, body: string, url: string): Step
   // an HTML error page (a proxy, a server without the import) is no message to show
   if (/^<(!doctype|html)/i.test(said)) said = '';
   const reason = said ? `: ${said}` : '';
-  const m = (text: string, hint = false) => new StepImportError(text, status, hint);
+  const m = (text: string, hint = false) => new StepImportError(text, status, hint, retryAfter);
   switch (status) {
     case 0: return m(`The STEP import at ${url} is unreachable`, true);
     case 400: return m(`Refused by the STEP import${reason || ': the converter cannot read the file'}`);
@@ -82,7 +84,9 @@ export function stepImportError(status: number, body: string, url: string): Step
     case 413: return m(`The file is larger than the STEP import accepts (413)${reason}`);
     case 415: return m(`The STEP import did not take the file's type (415)${reason}`);
     case 500: return m(`The STEP converter failed on this file (500)${reason}`);
-    case 503: return m(`The STEP import is unavailable or took longer than its time limit (503)${reason}`, /switched off|not installed/.test(said));
+    case 503: return retryAfter !== undefined
+      ? m(`The STEP converter is busy with other operators' files (503)${reason}`)
+      : m(`The STEP import is unavailable or took longer than its time limit (503)${reason}`, /switched off|not installed/.test(said));
     default: return m(`Converting the STEP file failed (HTTP ${status})${reason}`, status === 403);
   }
 }

@@ -25,6 +25,8 @@ const TIMEOUT_MS = 600_000;
 
 /** How often the conversion's progress is asked for while it runs. */
 const POLL_MS = 500;
+/** How often a file the import's full queue refused is sent again (after the Retry-After it advised). */
+const BUSY_RETRIES = 5;
 
 /**
  * Polls the conversion's progress until `answered()`. Stops for good on an answer that is no state
@@ -60,7 +62,21 @@ export class StepImport {
    * `onSent`: the share of the file sent so far (0..1); the conversion follows, and `onConversion`
    * hears how far it is (polled while it runs, from a server that offers it).
    */
-  convert(file: Blob, onSent?: (fraction: number) => void, onConversion?: (state: ConversionState) => void): Promise<StepConversion> {
+  async convert(file: Blob, onSent?: (fraction: number) => void, onConversion?: (state: ConversionState) => void): Promise<StepConversion> {
+    // a full queue (other operators' files) answers 503 with Retry-After at once: wait that long and send
+    // the file again, a few times, saying so, before it counts as failed
+    for (let attempt = 1; ; attempt++) {
+      try {
+        return await this.convertOnce(file, onSent, onConversion);
+      } catch (e) {
+        if (!(e instanceof StepImportError) || e.status !== 503 || e.retryAfter === undefined || attempt > BUSY_RETRIES) throw e;
+        onConversion?.({ stage: 'busy', seconds: e.retryAfter });
+        await new Promise((r) => setTimeout(r, e.retryAfter! * 1000));
+      }
+    }
+  }
+
+  private convertOnce(file: Blob, onSent?: (fraction: number) => void, onConversion?: (state: ConversionState) => void): Promise<StepConversion> {
     const url = this.url;
     // the file's name labels the parts whose STEP product name names nothing ("(Unsaved)", "Body")
     const name = file instanceof File ? file.name : '';
@@ -85,7 +101,7 @@ export class StepImport {
           const contentType = (xhr.getResponseHeader('Content-Type') ?? '').split(';')[0].trim() || 'text/turtle';
           resolve({ ...readImportHeaders((name) => xhr.getResponseHeader(name)), rdf: body.slice(0, body.size, contentType), contentType });
         } else {
-          reject(stepImportError(xhr.status, await (xhr.response as Blob | null)?.text() ?? '', url));
+          reject(stepImportError(xhr.status, await (xhr.response as Blob | null)?.text() ?? '', url, xhr.getResponseHeader('Retry-After')));
         }
       };
       xhr.onerror = () => reject(stepImportError(0, '', url));

@@ -15,10 +15,23 @@ import java.util.function.Function;
  * @param mode      {@code STEP_IMPORT}: {@code on} (default: the worker starts in the background
  *                  at start-up, so the first file does not wait for OpenCascade to load),
  *                  {@code lazy} (on the first file), {@code off} (POST /import/step answers 503)
+ * @param queue     {@code STEP_QUEUE}: how many files may wait while the one converter works (default
+ *                  4); a file beyond them is answered 503 with {@code Retry-After} at once, not after
+ *                  waiting out its time limit behind a queue that only grows
  */
-public record StepImportConfig(Path directory, Path python, Mode mode) {
+public record StepImportConfig(Path directory, Path python, Mode mode, int queue) {
 
     public enum Mode { ON, LAZY, OFF }
+
+    public static final int DEFAULT_QUEUE = 4;
+
+    public StepImportConfig {
+        if (queue < 0) throw new IllegalArgumentException("STEP_QUEUE must be >= 0, got " + queue);
+    }
+
+    public StepImportConfig(Path directory, Path python, Mode mode) {
+        this(directory, python, mode, DEFAULT_QUEUE);
+    }
 
     public static StepImportConfig fromEnvironment() {
         return from(Settings::get);
@@ -40,7 +53,14 @@ public record StepImportConfig(Path directory, Path python, Mode mode) {
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("STEP_IMPORT must be on, lazy or off, got '" + mode + "'");
         }
-        return new StepImportConfig(directory, python != null ? Path.of(python).toAbsolutePath() : venvPython(directory), m);
+        String queueText = get.apply("STEP_QUEUE");
+        int queue;
+        try {
+            queue = queueText == null ? DEFAULT_QUEUE : Integer.parseInt(queueText);
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException("STEP_QUEUE must be a whole number, got '" + queueText + "'");
+        }
+        return new StepImportConfig(directory, python != null ? Path.of(python).toAbsolutePath() : venvPython(directory), m, queue);
     }
 
     /** The interpreter of {@code directory/.venv} (Scripts\python.exe on Windows). */

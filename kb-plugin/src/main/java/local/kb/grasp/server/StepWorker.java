@@ -53,6 +53,8 @@ final class StepWorker implements AutoCloseable {
 
     private final StepImportConfig config;
     private final ReentrantLock lock = new ReentrantLock(true);
+    /** The one converter's room: files beyond STEP_QUEUE waiting are refused at once, with Retry-After. */
+    private final WorkSlots slots;
     private final ExecutorService io;
     private volatile Process process;
     private InputStream fromWorker;
@@ -62,6 +64,7 @@ final class StepWorker implements AutoCloseable {
 
     StepWorker(StepImportConfig config) {
         this.config = config;
+        this.slots = new WorkSlots("STEP files", "STEP_QUEUE", 1, config.queue());
         AtomicInteger n = new AtomicInteger();
         this.io = Executors.newCachedThreadPool(r -> {
             Thread t = new Thread(r, "kb-step-worker-" + n.incrementAndGet());
@@ -91,20 +94,27 @@ final class StepWorker implements AutoCloseable {
      * converter cannot run, 500 when it fails or dies.
      */
     Conversion convert(byte[] step, ObjectNode options, long deadlineNanos, int limitSeconds, ConversionProgress.Listener progress) {
+        int waitSeconds = (int) Math.max(0, TimeUnit.NANOSECONDS.toSeconds(deadlineNanos - System.nanoTime()));
+        try {
+            return slots.run(waitSeconds, progress::queued, () -> convertInTurn(step, options, deadlineNanos, limitSeconds, progress));
+        } catch (IOException e) {
+            throw new ApiException(500, "cannot talk to the STEP converter: " + e.getMessage());
+        }
+    }
+
+    /** The conversion once it is this file's turn (its place among the slots taken). */
+    private Conversion convertInTurn(byte[] step, ObjectNode options, long deadlineNanos, int limitSeconds,
+            ConversionProgress.Listener progress) {
         boolean locked;
         try {
-            // tryLock(0, …), not tryLock(): a file that arrives as the worker gets free must not jump the queue
-            locked = lock.tryLock(0, TimeUnit.NANOSECONDS);
-            if (!locked) {
-                progress.queued();
-                locked = lock.tryLock(Math.max(0, deadlineNanos - System.nanoTime()), TimeUnit.NANOSECONDS);
-            }
+            // only a worker start in the background holds the lock besides the file whose turn it is
+            locked = lock.tryLock(Math.max(0, deadlineNanos - System.nanoTime()), TimeUnit.NANOSECONDS);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new ApiException(503, "interrupted while waiting for the STEP converter");
         }
         if (!locked) {
-            throw new ApiException(503, "the STEP converter was busy with other files for the whole time limit of "
+            throw new ApiException(503, "the STEP converter did not get free within the time limit of "
                     + limitSeconds + " s; try again later");
         }
         try {

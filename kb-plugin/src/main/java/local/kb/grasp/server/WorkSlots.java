@@ -52,7 +52,12 @@ final class WorkSlots {
      *                      ran out; the work has not started then
      */
     <T> T run(int waitSeconds, Work<T> work) throws IOException {
-        acquire(waitSeconds);
+        return run(waitSeconds, () -> {}, work);
+    }
+
+    /** As {@link #run(int, Work)}; {@code onQueued} hears when the request has to wait for a place. */
+    <T> T run(int waitSeconds, Runnable onQueued, Work<T> work) throws IOException {
+        acquire(waitSeconds, onQueued);
         long start = System.nanoTime();
         try {
             return work.run();
@@ -62,7 +67,7 @@ final class WorkSlots {
         }
     }
 
-    private void acquire(int waitSeconds) {
+    private void acquire(int waitSeconds, Runnable onQueued) {
         // tryAcquire(0, …), not tryAcquire(): a request must not pass those already waiting
         try {
             if (places.tryAcquire(0, TimeUnit.NANOSECONDS)) return;
@@ -71,6 +76,7 @@ final class WorkSlots {
                 throw busy("all " + workers + " running and " + queue + " waiting");
             }
             try {
+                onQueued.run();
                 if (!places.tryAcquire(waitSeconds, TimeUnit.SECONDS)) {
                     throw busy("none of the " + workers + " running finished within " + waitSeconds + " s");
                 }

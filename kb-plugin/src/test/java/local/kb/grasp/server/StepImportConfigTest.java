@@ -31,4 +31,16 @@ class StepImportConfigTest {
                 () -> StepImportConfig.from(Map.of("STEP_IMPORT", "sometimes")::get));
         assertTrue(e.getMessage().contains("on, lazy or off"), e.getMessage());
     }
+
+    @Test
+    void fourFilesWaitByDefaultAndTheQueueIsAWholeNumberOfZeroOrMore() {
+        assertEquals(4, StepImportConfig.from(name -> null).queue());
+        assertEquals(0, StepImportConfig.from(Map.of("STEP_QUEUE", "0")::get).queue());
+        assertEquals(12, StepImportConfig.from(Map.of("STEP_QUEUE", " 12 ")::get).queue());
+        for (String bad : new String[] {"-1", "many", "2.5"}) {
+            IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
+                    () -> StepImportConfig.from(Map.of("STEP_QUEUE", bad)::get));
+            assertTrue(e.getMessage().contains("STEP_QUEUE"), e.getMessage());
+        }
+    }
 }
