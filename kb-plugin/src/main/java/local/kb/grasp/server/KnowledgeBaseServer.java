@@ -68,7 +68,7 @@ public final class KnowledgeBaseServer implements AutoCloseable {
             KnowledgeBaseStore.dropTemporaryUploadGraphs(repository);
             migrateConditionIris(repository);
             http = HttpServer.create(new InetSocketAddress(config.host(), config.port()), 64);
-            workers = Executors.newFixedThreadPool(config.threads(), threadFactory());
+            workers = Executors.newFixedThreadPool(httpThreads(config, StepImportConfig.fromEnvironment()), threadFactory());
             String hint = "/repositories/" + StoreConfig.REPOSITORY_ID;
             router = new ApiRouter(repository, config, new StaticFilesHandler(config.staticDir(), hint));
             http.createContext("/", router);
@@ -81,6 +81,18 @@ public final class KnowledgeBaseServer implements AutoCloseable {
             throw e;
         }
         return new KnowledgeBaseServer(config, repository, http, router, workers);
+    }
+
+    /**
+     * The HTTP threads: HTTP_THREADS for the requests that run at once (queries, uploads, annotation,
+     * deletes), plus one for every request the heavy rooms may hold: the grasp plans running and waiting
+     * (PLAN_WORKERS + PLAN_QUEUE) and the STEP files converting and waiting (1 + STEP_QUEUE). A request
+     * that waits for its room keeps its thread (the JDK's server answers on the thread that handles it),
+     * so without these the waiting plans of a few operators would take every thread, and a read would
+     * wait for a thread behind them, beyond any time limit (the limit starts when it runs).
+     */
+    static int httpThreads(StoreConfig config, StepImportConfig step) {
+        return config.threads() + config.planning().workers() + config.planning().queue() + 1 + step.queue();
     }
 
     /** {@link ConditionIriMigration}, when the server runs in a checkout (it needs the sparql/ files). */

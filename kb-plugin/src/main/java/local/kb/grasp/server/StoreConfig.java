@@ -21,7 +21,9 @@ import java.util.function.Function;
  * @param maxBodyBytes        request body limit ({@code MAX_BODY_BYTES}, default 64 MiB)
  * @param corsOrigins         origins answered with CORS headers and allowed to change the store
  *                            ({@code CORS_ORIGINS}, comma separated)
- * @param threads             HTTP worker threads ({@code HTTP_THREADS}, default 8)
+ * @param threads             HTTP threads for the requests that run at once ({@code HTTP_THREADS}, default 8);
+ *                            the server adds one per place and waiting place of the planner's and the STEP
+ *                            converter's rooms ({@link KnowledgeBaseServer#httpThreads})
  * @param allowedHosts        host names answered besides the bind address, {@code localhost} and IP addresses
  *                            ({@code ALLOWED_HOSTS}, comma separated; {@code .example.org} = the domain and its
  *                            subdomains, {@code *} = any), see {@link CrossSiteGuard}

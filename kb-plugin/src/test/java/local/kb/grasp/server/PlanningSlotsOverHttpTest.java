@@ -109,8 +109,12 @@ class PlanningSlotsOverHttpTest {
         void run(CountDownLatch release) throws Exception;
     }
 
-    /** Runs {@code body} while a thread of the test's own holds the room's one place (until {@code release}). */
     private static void withThePlaceHeld(WhileHeld body) throws Exception {
+        withThePlaceHeld(server, body);
+    }
+
+    /** Runs {@code body} while a thread of the test's own holds the server's planner's one place (until {@code release}). */
+    static void withThePlaceHeld(KnowledgeBaseServer server, WhileHeld body) throws Exception {
         CountDownLatch held = new CountDownLatch(1);
         CountDownLatch release = new CountDownLatch(1);
         CompletableFuture<Void> holder = CompletableFuture.runAsync(() -> {
@@ -138,6 +142,11 @@ class PlanningSlotsOverHttpTest {
     }
 
     private static HttpRequest plan(String query) {
+        return plan(server, query);
+    }
+
+    /** plan.ru for the cube and the Schunk gripper, as the GUI sends it. */
+    static HttpRequest plan(KnowledgeBaseServer server, String query) {
         return HttpRequest.newBuilder(server.baseUri().resolve("/repositories/kb/statements" + query))
                 .timeout(Duration.ofSeconds(90))
                 .header("Content-Type", "application/sparql-update")
