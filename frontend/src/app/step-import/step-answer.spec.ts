@@ -61,7 +61,7 @@ describe('errors of the STEP import in words', () => {
   });
 
   it('a full queue is a busy converter that says when to send the file again (Retry-After)', () => {
-    const said = 'the server is busy with other STEP files (all 1 running and 4 waiting; STEP_QUEUE set how many): nothing was changed, try again in 3 s';
+    const said = 'the server is busy with other STEP files (all 1 running and 4 waiting; STEP_QUEUE sets how many wait): nothing was changed, try again in 3 s';
     const busy = stepImportError(503, said + '\n', url, '3');
     expect(busy.retryAfter).toBe(3);
     expect(busy.readable).toBe(`The STEP converter is busy with other operators' files (503): ${said}`);

@@ -28,7 +28,7 @@ final class StatementsHandler {
     StatementsHandler(Repository repository, StoreConfig config) {
         this.repository = repository;
         this.config = config;
-        this.planning = new WorkSlots("grasp plans", "PLAN_WORKERS, PLAN_QUEUE",
+        this.planning = new WorkSlots("grasp plans", "PLAN_WORKERS, PLAN_QUEUE set how many",
                 config.planning().workers(), config.planning().queue());
     }
 

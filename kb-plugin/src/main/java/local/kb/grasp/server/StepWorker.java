@@ -64,7 +64,7 @@ final class StepWorker implements AutoCloseable {
 
     StepWorker(StepImportConfig config) {
         this.config = config;
-        this.slots = new WorkSlots("STEP files", "STEP_QUEUE", 1, config.queue());
+        this.slots = new WorkSlots("STEP files", "STEP_QUEUE sets how many wait", 1, config.queue());
         AtomicInteger n = new AtomicInteger();
         this.io = Executors.newCachedThreadPool(r -> {
             Thread t = new Thread(r, "kb-step-worker-" + n.incrementAndGet());

@@ -28,7 +28,7 @@ final class WorkSlots {
 
     /**
      * @param what     what runs here, as the busy answer names it ("grasp plans")
-     * @param settings the settings that size it, as the busy answer names them ("PLAN_WORKERS, PLAN_QUEUE")
+     * @param settings the settings that size it, as the busy answer says so ("PLAN_WORKERS, PLAN_QUEUE set how many")
      */
     WorkSlots(String what, String settings, int workers, int queue) {
         if (workers < 1) throw new IllegalArgumentException("at least one worker, got " + workers);
@@ -92,7 +92,7 @@ final class WorkSlots {
     private ApiException busy(String why) {
         int after = retryAfterSeconds();
         return new ApiException(503, "the server is busy with other " + what + " (" + why + "; " + settings
-                + " set how many): nothing was changed, try again in " + after + " s").retryAfter(after);
+                + "): nothing was changed, try again in " + after + " s").retryAfter(after);
     }
 
     /** How long until a place is likely free: the queue ahead, worked off by all workers at the recent pace. */

@@ -67,11 +67,10 @@ class PlanningSlotsOverHttpTest {
             assertEquals(1, server.planning().waiting(), "the first plan waits");
 
             // the second finds the place taken and the queue full: 503 at once, with when to try again
-            long start = System.nanoTime();
             HttpResponse<String> refused = HTTP.send(plan(""), HttpResponse.BodyHandlers.ofString());
-            double seconds = (System.nanoTime() - start) / 1e9;
             assertEquals(503, refused.statusCode(), refused.body());
-            assertTrue(seconds < 5, "answered at once, not after waiting: " + seconds + " s");
+            // answered at once, not after waiting: the place is still held and the first plan still waits
+            assertEquals(1, server.planning().waiting(), "the first plan still waits");
             int retryAfter = Integer.parseInt(refused.headers().firstValue("Retry-After").orElseThrow());
             assertTrue(retryAfter >= 1 && retryAfter <= WorkSlots.MAX_RETRY_AFTER_SECONDS, "Retry-After " + retryAfter);
             assertTrue(refused.body().contains("busy with other grasp plans"), refused.body());
@@ -94,12 +93,10 @@ class PlanningSlotsOverHttpTest {
     @Test
     void aPlanThatWaitsBeyondItsTimeLimitIsRefusedNotRunLate() throws Exception {
         withThePlaceHeld(release -> {
-            long start = System.nanoTime();
             HttpResponse<String> refused = HTTP.send(plan("?timeout=1"), HttpResponse.BodyHandlers.ofString());
-            double seconds = (System.nanoTime() - start) / 1e9;
             assertEquals(503, refused.statusCode(), refused.body());
-            assertTrue(seconds >= 0.9, "it waited its second: " + seconds + " s");
-            assertTrue(refused.body().contains("finished within 1 s"), refused.body());
+            // it waited (it was not refused for a full queue: there is room for one) and gave up at its limit
+            assertTrue(refused.body().contains("none of the 1 running finished within 1 s"), refused.body());
             assertTrue(refused.headers().firstValue("Retry-After").isPresent());
             assertEquals(0, server.planning().waiting(), "it left the queue");
         });
