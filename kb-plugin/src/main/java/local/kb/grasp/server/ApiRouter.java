@@ -22,6 +22,7 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
     private final TransactionHandler transactions;
     private final StaticFilesHandler files;
     private final StepImportHandler stepImport;
+    private final RunningRequests running;
     private final GraspExportHandler graspExport;
     private final Set<String> corsOrigins;
     private final CrossSiteGuard crossSite;
@@ -30,7 +31,8 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
     ApiRouter(Repository repository, StoreConfig config, StaticFilesHandler files) {
         this.config = config;
         this.query = new QueryHandler(repository, config);
-        this.statements = new StatementsHandler(repository, config);
+        this.running = new RunningRequests(config.threads());
+        this.statements = new StatementsHandler(repository, config, running);
         this.graphs = new GraphStoreHandler(repository, config);
         this.info = new RepositoryInfoHandler(repository);
         this.namespaces = new NamespacesHandler(repository, config);
@@ -45,6 +47,14 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
     @Override
     public void handle(HttpExchange ex) {
         inFlight.incrementAndGet();
+        try {
+            running.enter();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            ex.close();
+            inFlight.decrementAndGet();
+            return;
+        }
         try {
             boolean cors = applyCors(ex);
             crossSite.check(ex);
@@ -63,6 +73,7 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
         } catch (Throwable t) {
             ErrorResponses.send(ex, ErrorResponses.toApi(t, config.queryTimeoutSeconds()));
         } finally {
+            running.leave();
             ex.close();
             inFlight.decrementAndGet();
         }
@@ -95,6 +106,7 @@ final class ApiRouter implements HttpHandler, AutoCloseable {
         } else if (path.equals("/repositories")) {
             info.repositories(ex);
         } else if (path.equals(StepImportHandler.PATH)) {
+            running.stepAside(); // the STEP converter's room bounds the files
             stepImport.handle(ex);
         } else if (path.equals(StepImportHandler.PROGRESS_PATH)) {
             stepImport.progress(ex);

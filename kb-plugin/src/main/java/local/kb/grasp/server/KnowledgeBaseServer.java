@@ -89,7 +89,8 @@ public final class KnowledgeBaseServer implements AutoCloseable {
      * (PLAN_WORKERS + PLAN_QUEUE) and the STEP files converting and waiting (1 + STEP_QUEUE). A request
      * that waits for its room keeps its thread (the JDK's server answers on the thread that handles it),
      * so without these the waiting plans of a few operators would take every thread, and a read would
-     * wait for a thread behind them, beyond any time limit (the limit starts when it runs).
+     * wait for a thread behind them, beyond any time limit (the limit starts when it runs). How many of
+     * the other requests run at once stays HTTP_THREADS ({@link RunningRequests}).
      */
     static int httpThreads(StoreConfig config, StepImportConfig step) {
         return config.threads() + config.planning().workers() + config.planning().queue() + 1 + step.queue();

@@ -23,11 +23,13 @@ final class StatementsHandler {
     private final Repository repository;
     private final StoreConfig config;
     /** Updates that call the grasp planner run here, so that plans do not crowd out every other request. */
+    private final RunningRequests running;
     private final WorkSlots planning;
 
-    StatementsHandler(Repository repository, StoreConfig config) {
+    StatementsHandler(Repository repository, StoreConfig config, RunningRequests running) {
         this.repository = repository;
         this.config = config;
+        this.running = running;
         this.planning = new WorkSlots("grasp plans", "PLAN_WORKERS, PLAN_QUEUE set how many",
                 config.planning().workers(), config.planning().queue());
     }
@@ -112,7 +114,9 @@ final class StatementsHandler {
     private void update(HttpExchange ex, Params p, String update) throws IOException {
         UpdateRequest request = updateRequest(p, update, config.queryTimeoutSeconds());
         if (request.plans()) {
-            // a plan waits for its place at most as long as it may run; a busy answer comes before any work
+            // a plan waits for its place at most as long as it may run; a busy answer comes before any work.
+            // The planner's room bounds the plans: this request's place among the others is free meanwhile
+            running.stepAside();
             planning.run(request.timeout(), () -> {
                 write(request);
                 return null;
