@@ -17,7 +17,7 @@ import tempfile
 
 from OCP.APIHeaderSection import APIHeaderSection_MakeHeader
 from OCP.BRep import BRep_Builder
-from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
+from OCP.BRepAlgoAPI import BRepAlgoAPI_Common, BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
 from OCP.BRepBuilderAPI import (BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace, BRepBuilderAPI_MakePolygon,
                                 BRepBuilderAPI_MakeWire, BRepBuilderAPI_NurbsConvert, BRepBuilderAPI_Transform)
 from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCone, BRepPrimAPI_MakeCylinder, BRepPrimAPI_MakePrism
@@ -278,7 +278,6 @@ def trimmed_sheet_shape(trimmed: bool = True):
     in the plane z = 0 (the bulge is outside it), but OpenCascade's recognition, which checks the
     whole sheet or its parameter box, sees the bulge and finds no plane. A surface model: one face.
     Untrimmed (``trimmed`` False), the whole sheet with its bulge: no plane."""
-    from OCP.BRepAlgoAPI import BRepAlgoAPI_Common
     from OCP.Geom import Geom_BSplineSurface
     from OCP.collections import Array1_double, Array1_int, Array2_gp_Pnt
     n, degree = 10, 3
@@ -294,9 +293,7 @@ def trimmed_sheet_shape(trimmed: bool = True):
     sheet = BRepBuilderAPI_MakeFace(Geom_BSplineSurface(poles, knots, knots, mults, mults, degree, degree), 1e-7).Face()
     if not trimmed:
         return sheet
-    triangle = BRepBuilderAPI_MakePolygon(gp_Pnt(0, 0, -5), gp_Pnt(30, 0, -5), gp_Pnt(0, 30, -5), True).Wire()
-    prism = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(triangle, True).Face(), gp_Vec(0, 0, 10)).Shape()
-    return BRepAlgoAPI_Common(sheet, prism).Shape()
+    return _inside_prism(sheet, [(0, 0, -5), (30, 0, -5), (0, 30, -5)], (0, 0, 10))
 
 
 def trimmed_sheet() -> bytes:
@@ -314,7 +311,6 @@ def trimmed_shell_shape(trimmed: bool = True):
     80°, z above 45). Trimmed to the half-space y + z ≤ 60 (the corner has y + z = 70), the face lies on
     the cylinder, but its parameter box still holds the bulge: OpenCascade finds no cylinder on the
     box or on the whole sheet. A surface model: one face. Untrimmed, the whole sheet: no cylinder."""
-    from OCP.BRepAlgoAPI import BRepAlgoAPI_Common
     from OCP.Geom import Geom_CylindricalSurface, Geom_RectangularTrimmedSurface
     from OCP.GeomConvert import GeomConvert
     cylinder = Geom_CylindricalSurface(gp_Ax3(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1), gp_Dir(1, 0, 0)), 20)
@@ -331,9 +327,14 @@ def trimmed_shell_shape(trimmed: bool = True):
     if not trimmed:
         return face
     # the half-space y + z ≤ 60 near the sheet: a prism along x over the triangle whose long side runs on y + z = 60
-    triangle = BRepBuilderAPI_MakePolygon(gp_Pnt(-100, -100, -100), gp_Pnt(-100, 160, -100), gp_Pnt(-100, -100, 160), True).Wire()
-    tool = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(triangle, True).Face(), gp_Vec(200, 0, 0)).Shape()
-    return BRepAlgoAPI_Common(face, tool).Shape()
+    return _inside_prism(face, [(-100, -100, -100), (-100, 160, -100), (-100, -100, 160)], (200, 0, 0))
+
+
+def _inside_prism(face, triangle: list[tuple[float, float, float]], extrusion: tuple[float, float, float]):
+    """The part of ``face`` inside the prism of ``triangle`` swept along ``extrusion`` (a trimmed face)."""
+    wire = BRepBuilderAPI_MakePolygon(*(gp_Pnt(*p) for p in triangle), True).Wire()
+    prism = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(wire, True).Face(), gp_Vec(*extrusion)).Shape()
+    return BRepAlgoAPI_Common(face, prism).Shape()
 
 
 def trimmed_shell() -> bytes:

@@ -144,7 +144,7 @@ def _recognised(face: TopoDS_Face, adaptor):
     su0, su1, sv0, sv1 = surface.Bounds()
     u0, u1 = max(adaptor.FirstUParameter(), su0), min(adaptor.LastUParameter(), su1)
     v0, v1 = max(adaptor.FirstVParameter(), sv0), min(adaptor.LastVParameter(), sv1)
-    points = None
+    grid = points = None
     for bounded in (True, False):
         try:
             converter = GeomConvert_SurfToAnaSurf(surface)
@@ -155,21 +155,37 @@ def _recognised(face: TopoDS_Face, adaptor):
         if analytic is not None and bounded:
             return analytic
         if analytic is not None:
-            points = points or _face_points(face, surface, u0, u1, v0, v1)
+            if points is None:
+                grid = _inner_grid(face, u0, u1, v0, v1)
+                points = _face_points(face, surface, grid)
             if _within(points, analytic):
                 return analytic
     # OpenCascade found nothing on the surface or its parameter box, which may reach beyond the face
     # (a sheet trimmed to where it is flat or round): a plane or a cylinder through the face's own
     # points, if they lie on one
-    points = points or _face_points(face, surface, u0, u1, v0, v1)
-    return _plane_through(points) or _cylinder_through(face, surface, u0, u1, v0, v1, points)
+    if points is None:
+        grid = _inner_grid(face, u0, u1, v0, v1)
+        points = _face_points(face, surface, grid)
+    return _plane_through(points) or _cylinder_through(surface, grid, points)
 
 
-def _face_points(face: TopoDS_Face, surface, u0: float, u1: float, v0: float, v1: float, steps: int = 12) -> list:
+def _inner_grid(face: TopoDS_Face, u0: float, u1: float, v0: float, v1: float, steps: int = 12) -> list[tuple[float, float]]:
+    """The (u, v) of a grid over the face's parameter range that lie inside its boundary."""
+    inside = IntTools_FClass2d(face, 1e-9)
+    grid = []
+    for i in range(steps + 1):
+        for j in range(steps + 1):
+            u, v = u0 + (u1 - u0) * i / steps, v0 + (v1 - v0) * j / steps
+            if inside.Perform(gp_Pnt2d(u, v)) in (TopAbs_State.TopAbs_IN, TopAbs_State.TopAbs_ON):
+                grid.append((u, v))
+    return grid
+
+
+def _face_points(face: TopoDS_Face, surface, grid: list[tuple[float, float]]) -> list:
     """Points of the trimmed face, in the frame of ``surface`` (the face's location applied): the
     nodes of its triangulation (the mesh is made before the faces are written; at most about 200),
-    and the points of a grid over its parameter range that lie inside its boundary (between the
-    nodes too, where the mesher's deflection would let a bulge pass)."""
+    and the surface at the inner grid (between the nodes too, where the mesher's deflection would let
+    a bulge pass)."""
     points = []
     location = TopLoc_Location()
     mesh = BRep_Tool.Triangulation_s(face, location)
@@ -177,12 +193,7 @@ def _face_points(face: TopoDS_Face, surface, u0: float, u1: float, v0: float, v1
         trsf = location.Transformation()
         for i in range(1, mesh.NbNodes() + 1, max(1, mesh.NbNodes() // 200)):
             points.append(mesh.Node(i).Transformed(trsf))
-    inside = IntTools_FClass2d(face, 1e-9)
-    for i in range(steps + 1):
-        for j in range(steps + 1):
-            u, v = u0 + (u1 - u0) * i / steps, v0 + (v1 - v0) * j / steps
-            if inside.Perform(gp_Pnt2d(u, v)) in (TopAbs_State.TopAbs_IN, TopAbs_State.TopAbs_ON):
-                points.append(surface.Value(u, v))
+    points.extend(surface.Value(u, v) for u, v in grid)
     return points
 
 
@@ -195,21 +206,16 @@ def _within(points: list, analytic) -> bool:
     return bool(points)
 
 
-def _cylinder_through(face: TopoDS_Face, surface, u0: float, u1: float, v0: float, v1: float, points: list,
-                      steps: int = 12):
+def _cylinder_through(surface, grid: list[tuple[float, float]], points: list):
     """The cylinder the points lie on within RECOGNITION_TOLERANCE, or None. A cylinder's normals all
     cross its axis at right angles: the axis is the cross product of two of the surface's normals at
     the face's inner grid points (the first and the one farthest from it in direction), checked against
     all; the circle is the one through three far-apart points seen along the axis."""
-    inside = IntTools_FClass2d(face, 1e-9)
     normals = []
-    for i in range(steps + 1):
-        for j in range(steps + 1):
-            u, v = u0 + (u1 - u0) * i / steps, v0 + (v1 - v0) * j / steps
-            if inside.Perform(gp_Pnt2d(u, v)) in (TopAbs_State.TopAbs_IN, TopAbs_State.TopAbs_ON):
-                props = GeomLProp_SLProps(surface, u, v, 1, 1e-9)
-                if props.IsNormalDefined():
-                    normals.append(gp_Vec(props.Normal()))
+    for u, v in grid:
+        props = GeomLProp_SLProps(surface, u, v, 1, 1e-9)
+        if props.IsNormalDefined():
+            normals.append(gp_Vec(props.Normal()))
     if len(normals) < 2 or len(points) < 3:
         return None
     first = normals[0]

@@ -45,11 +45,16 @@ class PlanningSlotsOverHttpTest {
 
     @BeforeAll
     static void start() throws Exception {
-        server = KnowledgeBaseServer.start(StoreConfig.forTests(data, FILES.root().resolveSibling("ontologies"))
-                .withPlanning(new StoreConfig.PlanningLimits(1, 1)));
+        server = startWithTheCubeAnnotated(data, c -> c.withPlanning(new StoreConfig.PlanningLimits(1, 1)));
+    }
+
+    /** A real server on the real ontologies (settings as {@code tweak} makes them), the demo cube annotated. */
+    static KnowledgeBaseServer startWithTheCubeAnnotated(Path data, java.util.function.UnaryOperator<StoreConfig> tweak) throws Exception {
+        KnowledgeBaseServer s = KnowledgeBaseServer.start(tweak.apply(StoreConfig.forTests(data, FILES.root().resolveSibling("ontologies"))));
         for (String file : FILES.annotationUpdates()) {
-            SparqlOverHttp.update(server.baseUri(), SparqlFiles.restrict(FILES.read(file), "object", List.of(CUBE)));
+            SparqlOverHttp.update(s.baseUri(), SparqlFiles.restrict(FILES.read(file), "object", List.of(CUBE)));
         }
+        return s;
     }
 
     @AfterAll

@@ -18,7 +18,6 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-import local.kb.grasp.sparql.SparqlFiles;
 
 /**
  * Plans that wait for the planner's place keep their HTTP threads (the JDK's server answers on the thread
@@ -28,9 +27,7 @@ import local.kb.grasp.sparql.SparqlFiles;
  * two waiting plans took both threads and everything else waited behind them. Then the plans all run.
  */
 class PlansWaitingLeaveThreadsForReadsTest {
-    private static final String CUBE = "http://kb.local/rest/kb/bd-thesis-dev.owl#CubeBlock";
     private static final HttpClient HTTP = HttpClient.newHttpClient();
-    private static final SparqlFiles FILES = SparqlFiles.ofProject();
 
     @TempDir
     static Path data;
@@ -38,11 +35,8 @@ class PlansWaitingLeaveThreadsForReadsTest {
 
     @BeforeAll
     static void start() throws Exception {
-        server = KnowledgeBaseServer.start(StoreConfig.forTests(data, FILES.root().resolveSibling("ontologies"))
-                .withThreads(2).withPlanning(new StoreConfig.PlanningLimits(1, 8)));
-        for (String file : FILES.annotationUpdates()) {
-            SparqlOverHttp.update(server.baseUri(), SparqlFiles.restrict(FILES.read(file), "object", List.of(CUBE)));
-        }
+        server = PlanningSlotsOverHttpTest.startWithTheCubeAnnotated(data,
+                c -> c.withThreads(2).withPlanning(new StoreConfig.PlanningLimits(1, 8)));
     }
 
     @AfterAll
